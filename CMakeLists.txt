@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+# Release by default: Debian's deal.II ships both variants, and a
+# DebugRelease build would compile everything twice.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+project(sulcus CXX)
+
+foreach(_feature MPI P4EST TRILINOS CGAL)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "sulcus needs deal.II configured with ${_feature}")
+  endif()
+endforeach()
+
+set(SULCUS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
+  CACHE PATH "Folder with the real brain surfaces (tests skip if absent)")
+
+file(GLOB_RECURSE SULCUS_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*.cc)
+add_library(sulcus_lib SHARED ${SULCUS_SOURCES})
+target_include_directories(sulcus_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(sulcus_lib)
+set_target_properties(sulcus_lib PROPERTIES OUTPUT_NAME sulcus)
+
+add_executable(sulcus apps/sulcus.cc)
+target_link_libraries(sulcus sulcus_lib)
+deal_ii_setup_target(sulcus)
+
+enable_testing()
+add_subdirectory(tests)

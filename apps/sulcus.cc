@@ -1,0 +1,167 @@
+/**
+ * sulcus: grow a two-layer brain through the folding instability.
+ *
+ *   sulcus [--print-parameters] [--validate] [--output-dir DIR] FILE.prm
+ *
+ * Exit codes: 0 done, 2 bad input (one line "sulcus: error: FILE:LINE: ..."),
+ * 3 numerical failure after writing the last good state, 1 internal error.
+ */
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/base/parameter_reader.h>
+#include <sulcus/base/tee_stream.h>
+#include <sulcus/solver/growth_problem.h>
+#include <sulcus/solver/problem_parameters.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+  using namespace sulcus;
+
+  struct CommandLine
+  {
+    bool        print_parameters = false;
+    bool        validate         = false;
+    std::string output_dir;
+    std::string file;
+  };
+
+  CommandLine
+  parse_command_line(const int argc, char **argv)
+  {
+    CommandLine cl;
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string a = argv[i];
+        if (a == "--print-parameters")
+          cl.print_parameters = true;
+        else if (a == "--validate")
+          cl.validate = true;
+        else if (a == "--output-dir")
+          {
+            if (i + 1 >= argc)
+              throw InputError("<command line>", 0, "--output-dir needs DIR");
+            cl.output_dir = argv[++i];
+          }
+        else if (a == "--help" || a == "-h")
+          {
+            cl.print_parameters = false;
+            cl.file.clear();
+            throw InputError("<command line>",
+                             0,
+                             "usage: sulcus [--print-parameters] [--validate] "
+                             "[--output-dir DIR] FILE.prm");
+          }
+        else if (!a.empty() && a[0] == '-')
+          throw InputError("<command line>", 0, "unknown option '" + a + "'");
+        else if (cl.file.empty())
+          cl.file = a;
+        else
+          throw InputError("<command line>",
+                           0,
+                           "more than one parameter file given ('" + cl.file +
+                             "' and '" + a + "')");
+      }
+    if (cl.file.empty() && !cl.print_parameters)
+      throw InputError("<command line>",
+                       0,
+                       "no parameter file given; usage: sulcus "
+                       "[--print-parameters] [--validate] [--output-dir DIR] "
+                       "FILE.prm");
+    return cl;
+  }
+
+  template <int dim>
+  void
+  run(const ProblemParameters &parameters,
+      ParameterHandler        &prm,
+      const CommandLine       &cl,
+      const std::string       &output_dir,
+      const bool               root)
+  {
+    TeeStream screen(std::cout);
+    // Constructing the problem parses the dimension-dependent parameters,
+    // so --validate checks those too.
+    GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
+    if (cl.validate)
+      {
+        if (root)
+          std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
+        return;
+      }
+    if (root)
+      {
+        std::filesystem::create_directories(output_dir);
+        std::ofstream used(output_dir + "/parameters.prm");
+        prm.print_parameters(used, ParameterHandler::ShortPRM);
+        screen.open_file(output_dir + "/log.txt");
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
+    problem.run();
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+
+  dealii::ParameterHandler prm;
+  ProblemParameters::declare_parameters(prm);
+  ParameterReader reader(prm);
+  try
+    {
+      const CommandLine cl = parse_command_line(argc, argv);
+      if (cl.print_parameters)
+        {
+          if (root)
+            prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+          return 0;
+        }
+      reader.read_file(cl.file);
+      ProblemParameters parameters;
+      parameters.parse_parameters(prm);
+
+      std::string output_dir = cl.output_dir;
+      if (output_dir.empty())
+        output_dir = parameters.output_directory;
+      if (output_dir.empty())
+        output_dir =
+          "output/" + std::filesystem::path(cl.file).stem().string();
+
+      if (parameters.dimension == 2)
+        run<2>(parameters, prm, cl, output_dir, root);
+      else
+        run<3>(parameters, prm, cl, output_dir, root);
+    }
+  catch (const InputError &e)
+    {
+      if (root)
+        std::cerr << "sulcus: error: " << reader.locate(e).located_message()
+                  << std::endl;
+      return 2;
+    }
+  catch (const NumericalFailure &e)
+    {
+      if (root)
+        std::cerr << "sulcus: error: numerical failure: " << e.what()
+                  << std::endl;
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "sulcus: error: internal error: " << e.what() << std::endl;
+      return 1;
+    }
+  return 0;
+}

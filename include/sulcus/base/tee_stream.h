@@ -1,0 +1,49 @@
+#ifndef sulcus_base_tee_stream_h
+#define sulcus_base_tee_stream_h
+
+#include <fstream>
+#include <ostream>
+#include <streambuf>
+#include <string>
+
+namespace sulcus
+{
+  /**
+   * An output stream that writes to the screen and to a log file at once,
+   * so that log.txt holds exactly what the user saw.
+   */
+  class TeeStream : public std::ostream
+  {
+  public:
+    /** Write to @p screen, and to @p filename once open_file() is called. */
+    explicit TeeStream(std::ostream &screen);
+
+    /** Start copying to @p filename (truncated). */
+    void
+    open_file(const std::string &filename);
+
+  private:
+    class Buffer : public std::streambuf
+    {
+    public:
+      Buffer(std::streambuf *a, std::streambuf *b);
+      std::streambuf *second;
+
+    protected:
+      int
+      overflow(int c) override;
+      int
+      sync() override;
+      std::streamsize
+      xsputn(const char *s, std::streamsize n) override;
+
+    private:
+      std::streambuf *first;
+    };
+
+    std::ofstream file;
+    Buffer        buffer;
+  };
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,163 @@
+#ifndef sulcus_solver_growth_problem_h
+#define sulcus_solver_growth_problem_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <sulcus/geometry/scene.h>
+#include <sulcus/geometry/surface_distance.h>
+#include <sulcus/output/statistics.h>
+#include <sulcus/physics/growth_law.h>
+#include <sulcus/solver/linear_solver.h>
+#include <sulcus/solver/problem_parameters.h>
+
+#include <chrono>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  /**
+   * The quasi-static growth of a soft two-layer solid (DESIGN.md §3-4): the
+   * displacement u minimises ∫ det G W(F G⁻¹) dV at each t, with the growth
+   * tensor G(X, t) given by the growth law. Total Lagrangian on a
+   * parallel::distributed::Triangulation with Trilinos vectors; each step
+   * in t is solved by Newton with the consistent tangent and a backtracking
+   * line search, steps are cut back on failure or det F <= 0 (decided
+   * collectively over all ranks) and grow after easy steps.
+   */
+  template <int dim>
+  class GrowthProblem
+  {
+  public:
+    /**
+     * @p prm must hold the parsed parameter file: the growth law (which
+     * depends on dim) is parsed from it here.
+     */
+    GrowthProblem(const ProblemParameters &parameters,
+                  ParameterHandler        &prm,
+                  const std::string       &output_directory,
+                  std::ostream            &screen);
+
+    ~GrowthProblem();
+
+    /**
+     * Grow from t = 0 to the end time. Throws NumericalFailure (after
+     * writing the last good state) if step control cannot recover.
+     */
+    void
+    run();
+
+  private:
+    /** Sums and extremes of one pass over the cells. */
+    struct Assembly
+    {
+      bool   valid  = true;
+      double energy = 0.;
+      double min_J  = 1.;
+      double residual_norm = 0.;
+    };
+
+    /** What one Newton solve did. */
+    struct NewtonResult
+    {
+      bool         converged         = false;
+      unsigned int iterations        = 0;
+      unsigned int linear_iterations = 0;
+      std::string  failure;
+    };
+
+    void
+    make_mesh();
+    void
+    setup_system();
+    void
+    compute_growth_points();
+
+    /**
+     * Assemble the residual (and, if @p with_matrix, the tangent) at the
+     * ghosted state @p u for time t (growth law already set to t). Returns
+     * validity (det A > 0 everywhere, reduced over ranks), energy, min J.
+     */
+    Assembly
+    assemble(const TrilinosWrappers::MPI::Vector &u, bool with_matrix);
+
+    NewtonResult
+    solve_step(double t);
+
+    void
+    postprocess_step(double t, unsigned int newton, unsigned int linear);
+
+    void
+    write_output(double t, bool final);
+
+    void
+    print_progress(double t) const;
+
+    double
+    wall_time() const;
+
+    ProblemParameters prm;
+    std::string       output_dir;
+    MPI_Comm          comm;
+    std::ostream     &screen;
+    ConditionalOStream pcout;
+    TimerOutput        timer;
+
+    Scene<dim>     scene;
+    GrowthLaw<dim> growth;
+
+    parallel::distributed::Triangulation<dim> triangulation;
+    FESystem<dim>                             fe;
+    MappingQ<dim>                             mapping;
+    QGauss<dim>                               quadrature;
+    DoFHandler<dim>                           dof_handler;
+    IndexSet                                  owned_dofs;
+    IndexSet                                  relevant_dofs;
+    AffineConstraints<double>                 constraints;
+    TrilinosWrappers::SparseMatrix            tangent;
+    TrilinosWrappers::MPI::Vector             residual;
+    TrilinosWrappers::MPI::Vector             solution;
+    TrilinosWrappers::MPI::Vector             old_solution;
+    TrilinosWrappers::MPI::Vector             older_solution;
+    TrilinosWrappers::MPI::Vector             ghosted;
+    TrilinosWrappers::MPI::Vector             ghosted_old;
+    std::unique_ptr<LinearSolver<dim>>        linear_solver;
+
+    SurfaceDistance<dim>              distance;
+    std::vector<GrowthPoint<dim>>     growth_points;
+
+    double       dt       = 0.;
+    double       dt_older = 0.;
+    unsigned int step     = 0;
+    unsigned int cutbacks = 0;
+    unsigned int last_newton = 0;
+    unsigned int last_linear = 0;
+    double       dissipated_energy = 0.;
+    double       last_energy       = 0.;
+    double       last_min_J        = 1.;
+    double       last_gi           = 1.;
+    int          first_contact_step = -1;
+    double       first_contact_t    = -1.;
+    unsigned int output_counter     = 0;
+    double       next_output_time   = 0.;
+
+    std::vector<std::pair<double, std::string>> pvd_records;
+    Statistics                                  statistics;
+    std::chrono::steady_clock::time_point       start;
+  };
+} // namespace sulcus
+
+#endif

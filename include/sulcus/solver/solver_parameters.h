@@ -1,0 +1,86 @@
+#ifndef sulcus_solver_solver_parameters_h
+#define sulcus_solver_solver_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  /** Newton–Raphson with backtracking line search (DESIGN.md §4). */
+  struct NewtonParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    unsigned int max_iterations     = 20;
+    double       absolute_tolerance = 1e-9;
+    double       relative_tolerance = 1e-8;
+    bool         line_search        = true;
+    unsigned int max_line_search    = 8;
+    bool         extrapolate        = true;
+  };
+
+  /** Adaptive steps in t with cut-back (DESIGN.md §4). */
+  struct StepParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    double       end_time      = 1.;
+    double       initial_step  = 0.02;
+    double       minimum_step  = 1e-5;
+    double       maximum_step  = 0.05;
+    double       growth_factor = 1.5;
+    unsigned int easy_newton   = 5;
+    unsigned int max_cutbacks  = 12;
+    double       viscosity     = 0.;
+  };
+
+  /** Inner linear solver of each Newton step. */
+  struct LinearSolverParameters
+  {
+    enum class Type
+    {
+      automatic,
+      direct,
+      cg,
+      gmres
+    };
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    Type         type             = Type::automatic;
+    unsigned int direct_threshold = 60000;
+    double       tolerance        = 1e-3;
+    bool         eisenstat_walker = true;
+    unsigned int max_iterations   = 2000;
+    double       aggregation_threshold = 1e-4;
+    unsigned int smoother_sweeps       = 2;
+  };
+
+  /** What and when to write. */
+  struct OutputParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    double interval       = 0.1;
+    bool   write_solution = true;
+    bool   write_surface  = true;
+    bool   write_png      = true;
+  };
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,385 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/component_mask.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/geometry/ellipsoid_manifold.h>
+#include <sulcus/geometry/scene.h>
+#include <sulcus/geometry/surface_distance.h>
+
+#include <cmath>
+#include <limits>
+
+namespace sulcus
+{
+  void
+  SceneParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    prm.declare_entry("Type",
+                      "ellipsoid",
+                      Patterns::Selection("ellipsoid|layer"),
+                      "'ellipsoid': a free ellipse (2D, plane strain) or "
+                      "ellipsoid (3D); a disk or ball if the semi-axes are "
+                      "equal. 'layer': a growing film on a substrate block, "
+                      "clamped at the bottom.");
+    prm.declare_entry("Semi-axes",
+                      "1, 1",
+                      Patterns::List(Patterns::Double(0.), 2, 3),
+                      "Semi-axes of the ellipsoid, one per dimension.");
+    prm.declare_entry("Layer width",
+                      "1",
+                      Patterns::Double(0.),
+                      "Lateral size W of the layer block (its period if the "
+                      "sides are periodic).");
+    prm.declare_entry("Layer depth",
+                      "0.5",
+                      Patterns::Double(0.),
+                      "Depth D of the layer block (film plus substrate).");
+    prm.declare_entry("Lateral boundary",
+                      "periodic",
+                      Patterns::Selection("periodic|sliding"),
+                      "Lateral sides of the layer block: periodic, or "
+                      "sliding (zero normal displacement, free tangential "
+                      "motion). Free (traction-free) sides would let the "
+                      "film expand without compression, so they are not "
+                      "offered.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh refinement");
+    prm.declare_entry("Global refinements",
+                      "3",
+                      Patterns::Integer(0, 12),
+                      "Uniform refinements of the coarse mesh.");
+    prm.declare_entry("Cortex refinements",
+                      "2",
+                      Patterns::Integer(0, 12),
+                      "Further refinements of the cells near the outer "
+                      "surface, after the uniform ones.");
+    prm.declare_entry("Cortex refinement depth",
+                      "2",
+                      Patterns::Double(0.),
+                      "Cells closer to the outer surface than this many "
+                      "initial thicknesses h(0) (plus their diameter) are "
+                      "refined by the cortex refinements.");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  SceneParameters::parse_parameters(ParameterHandler &prm,
+                                    const unsigned int dim)
+  {
+    prm.enter_subsection("Scene");
+    type = prm.get("Type") == "layer" ? Type::layer : Type::ellipsoid;
+    semi_axes =
+      Utilities::string_to_double(Utilities::split_string_list(
+        prm.get("Semi-axes")));
+    layer_width = prm.get_double("Layer width");
+    layer_depth = prm.get_double("Layer depth");
+    lateral     = prm.get("Lateral boundary") == "sliding" ? Lateral::sliding :
+                                                             Lateral::periodic;
+    prm.leave_subsection();
+
+    if (type == Type::ellipsoid && semi_axes.size() != dim)
+      throw InputError("Scene/Semi-axes",
+                       std::to_string(semi_axes.size()) +
+                         " semi-axes given, but Dimension = " +
+                         std::to_string(dim) + " needs " +
+                         std::to_string(dim));
+    for (const double a : semi_axes)
+      if (!(a > 0.))
+        throw InputError("Scene/Semi-axes", "semi-axes must be positive");
+    if (type == Type::layer && !(layer_width > 0. && layer_depth > 0.))
+      throw InputError("Scene/Layer depth",
+                       "the layer block needs a positive width and depth");
+
+    prm.enter_subsection("Mesh refinement");
+    global_refinements  = prm.get_integer("Global refinements");
+    cortex_refinements  = prm.get_integer("Cortex refinements");
+    cortex_depth_factor = prm.get_double("Cortex refinement depth");
+    prm.leave_subsection();
+    if (type == Type::ellipsoid && global_refinements == 0)
+      throw InputError("Mesh refinement/Global refinements",
+                       "the ellipsoid needs at least 1 global refinement "
+                       "(its centre becomes a mesh vertex, where the "
+                       "rigid-body constraint sits)");
+  }
+
+
+
+  template <int dim>
+  Scene<dim>::Scene(const SceneParameters &parameters)
+    : prm(parameters)
+  {}
+
+
+
+  template <int dim>
+  void
+  Scene<dim>::create_coarse_mesh(
+    parallel::distributed::Triangulation<dim> &tria) const
+  {
+    if (prm.type == SceneParameters::Type::ellipsoid)
+      {
+        Tensor<1, dim> axes;
+        for (unsigned int d = 0; d < dim; ++d)
+          axes[d] = prm.semi_axes[d];
+        GridGenerator::hyper_ball(tria, Point<dim>(), 1.);
+        tria.reset_all_manifolds();
+        GridTools::transform(
+          [&axes](const Point<dim> &p) {
+            Point<dim> q;
+            for (unsigned int d = 0; d < dim; ++d)
+              q[d] = p[d] * axes[d];
+            return q;
+          },
+          tria);
+        tria.set_all_manifold_ids(1);
+        tria.set_all_manifold_ids_on_boundary(0);
+        tria.set_manifold(0, EllipsoidManifold<dim>(axes));
+        TransfiniteInterpolationManifold<dim> interior;
+        interior.initialize(tria);
+        tria.set_manifold(1, interior);
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              cell->face(f)->set_boundary_id(BoundaryId::outer);
+      }
+    else
+      {
+        // Cells of aspect ratio close to 1: as many across the width as
+        // the width holds depths.
+        std::vector<unsigned int> reps(dim, 1);
+        Point<dim>                lo, hi;
+        for (unsigned int d = 0; d + 1 < dim; ++d)
+          {
+            reps[d] = std::max(1u,
+                               static_cast<unsigned int>(
+                                 std::round(prm.layer_width / prm.layer_depth)));
+            lo[d]   = -prm.layer_width / 2.;
+            hi[d]   = prm.layer_width / 2.;
+          }
+        lo[dim - 1] = -prm.layer_depth;
+        hi[dim - 1] = 0.;
+        GridGenerator::subdivided_hyper_rectangle(tria, reps, lo, hi, true);
+        // colorize: x- 0, x+ 1, y- 2, y+ 3, z- 4, z+ 5.
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const unsigned int id = cell->face(f)->boundary_id();
+                if (id == 2 * (dim - 1) + 1)
+                  cell->face(f)->set_boundary_id(BoundaryId::outer);
+                else if (id == 2 * (dim - 1))
+                  cell->face(f)->set_boundary_id(BoundaryId::bottom);
+                else
+                  cell->face(f)->set_boundary_id(BoundaryId::side_first + id);
+              }
+        if (prm.lateral == SceneParameters::Lateral::periodic)
+          {
+            std::vector<GridTools::PeriodicFacePair<
+              typename parallel::distributed::Triangulation<
+                dim>::cell_iterator>>
+              pairs;
+            for (unsigned int d = 0; d + 1 < dim; ++d)
+              GridTools::collect_periodic_faces(tria,
+                                                BoundaryId::side_first + 2 * d,
+                                                BoundaryId::side_first + 2 * d +
+                                                  1,
+                                                d,
+                                                pairs);
+            tria.add_periodicity(pairs);
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  Scene<dim>::refine_initial_mesh(
+    parallel::distributed::Triangulation<dim> &tria,
+    const CorticalProfile                     &profile) const
+  {
+    tria.refine_global(prm.global_refinements);
+    const double depth = prm.cortex_depth_factor * profile.thickness(0.);
+    for (unsigned int r = 0; r < prm.cortex_refinements; ++r)
+      {
+        SurfaceDistance<dim> distance;
+        distance.reinit(tria, outer_surface_ids());
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned() &&
+              distance.distance(cell->center()) <
+                depth + cell->diameter())
+            cell->set_refine_flag();
+        tria.execute_coarsening_and_refinement();
+      }
+  }
+
+
+
+  template <int dim>
+  std::set<types::boundary_id>
+  Scene<dim>::outer_surface_ids() const
+  {
+    return {BoundaryId::outer};
+  }
+
+
+
+  namespace
+  {
+    /**
+     * The mesh vertex closest to @p target, the same on every rank: each
+     * rank proposes its closest locally owned vertex, the closest wins (ties
+     * go to the lowest rank, whose point is then broadcast).
+     */
+    template <int dim>
+    Point<dim>
+    nearest_vertex(const DoFHandler<dim> &dof_handler, const Point<dim> &target)
+    {
+      double     best = std::numeric_limits<double>::max();
+      Point<dim> best_point;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            if (cell->vertex(v).distance(target) < best)
+              {
+                best       = cell->vertex(v).distance(target);
+                best_point = cell->vertex(v);
+              }
+      const MPI_Comm comm = dof_handler.get_communicator();
+      const auto     all  = Utilities::MPI::all_gather(comm, best);
+      unsigned int   root = 0;
+      for (unsigned int r = 1; r < all.size(); ++r)
+        if (all[r] < all[root])
+          root = r;
+      return Utilities::MPI::broadcast(comm, best_point, root);
+    }
+
+    /** Constrain the listed components of the dofs at vertex @p p to 0. */
+    template <int dim>
+    void
+    fix_vertex(const DoFHandler<dim>           &dof_handler,
+               const Point<dim>                &p,
+               const std::vector<unsigned int> &components,
+               const double                     tolerance,
+               AffineConstraints<double>       &constraints)
+    {
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const unsigned int v : cell->vertex_indices())
+            if (cell->vertex(v).distance(p) < tolerance)
+              for (const unsigned int c : components)
+                {
+                  const auto dof = cell->vertex_dof_index(v, c);
+                  if (!constraints.is_constrained(dof))
+                    constraints.add_line(dof);
+                }
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  Scene<dim>::add_displacement_constraints(
+    const DoFHandler<dim>     &dof_handler,
+    AffineConstraints<double> &constraints) const
+  {
+    if (prm.type == SceneParameters::Type::ellipsoid)
+      {
+        const double tol = 1e-10 * length_scale();
+        Point<dim>   b, c;
+        b[0] = 0.5 * prm.semi_axes[0];
+        c[1] = 0.5 * prm.semi_axes[1];
+        fix_vertex(dof_handler,
+                   nearest_vertex(dof_handler, Point<dim>()),
+                   dim == 2 ? std::vector<unsigned int>{0, 1} :
+                              std::vector<unsigned int>{0, 1, 2},
+                   tol,
+                   constraints);
+        fix_vertex(dof_handler,
+                   nearest_vertex(dof_handler, b),
+                   dim == 2 ? std::vector<unsigned int>{1} :
+                              std::vector<unsigned int>{1, 2},
+                   tol,
+                   constraints);
+        if (dim == 3)
+          fix_vertex(dof_handler,
+                     nearest_vertex(dof_handler, c),
+                     {dim - 1},
+                     tol,
+                     constraints);
+        return;
+      }
+
+    const FEValuesExtractors::Vector displacement(0);
+    if (prm.lateral == SceneParameters::Lateral::periodic)
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        DoFTools::make_periodicity_constraints(dof_handler,
+                                               BoundaryId::side_first + 2 * d,
+                                               BoundaryId::side_first + 2 * d +
+                                                 1,
+                                               d,
+                                               constraints);
+    VectorTools::interpolate_boundary_values(dof_handler,
+                                             BoundaryId::bottom,
+                                             Functions::ZeroFunction<dim>(dim),
+                                             constraints);
+    if (prm.lateral == SceneParameters::Lateral::sliding)
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        {
+          const FEValuesExtractors::Scalar normal_component(d);
+          const ComponentMask              mask =
+            dof_handler.get_fe().component_mask(normal_component);
+          for (const unsigned int side : {0u, 1u})
+            VectorTools::interpolate_boundary_values(
+              dof_handler,
+              BoundaryId::side_first + 2 * d + side,
+              Functions::ZeroFunction<dim>(dim),
+              constraints,
+              mask);
+        }
+  }
+
+
+
+  template <int dim>
+  double
+  Scene<dim>::length_scale() const
+  {
+    if (prm.type == SceneParameters::Type::ellipsoid)
+      return *std::max_element(prm.semi_axes.begin(), prm.semi_axes.end());
+    return prm.layer_depth;
+  }
+
+
+
+  template <int dim>
+  bool
+  Scene<dim>::is_free_body() const
+  {
+    return prm.type == SceneParameters::Type::ellipsoid;
+  }
+
+
+
+  template <int dim>
+  const SceneParameters &
+  Scene<dim>::parameters() const
+  {
+    return prm;
+  }
+
+
+
+  template class Scene<2>;
+  template class Scene<3>;
+} // namespace sulcus

@@ -1,0 +1,60 @@
+#include <sulcus/output/statistics.h>
+
+#include <stdexcept>
+
+namespace sulcus
+{
+  const std::vector<std::string> &
+  Statistics::columns()
+  {
+    static const std::vector<std::string> names = {"step",
+                                                   "stage",
+                                                   "t",
+                                                   "dt",
+                                                   "n_active_cells",
+                                                   "n_dofs",
+                                                   "newton_iterations",
+                                                   "linear_iterations",
+                                                   "cutbacks",
+                                                   "elastic_energy",
+                                                   "surface_measure",
+                                                   "volume",
+                                                   "gyrification_index",
+                                                   "min_J",
+                                                   "wall_time_s",
+                                                   "thickness",
+                                                   "dissipated_energy",
+                                                   "self_intersections"};
+    return names;
+  }
+
+
+
+  void
+  Statistics::open(const std::string &filename, const bool active)
+  {
+    is_active = active;
+    if (!is_active)
+      return;
+    out.open(filename);
+    if (!out)
+      throw std::runtime_error("cannot write " + filename);
+    const auto &c = columns();
+    for (unsigned int i = 0; i < c.size(); ++i)
+      out << (i == 0 ? "" : ",") << c[i];
+    out << '\n';
+  }
+
+
+
+  void
+  Statistics::add_row(const std::vector<double> &values)
+  {
+    if (!is_active)
+      return;
+    out.precision(12);
+    for (unsigned int i = 0; i < values.size(); ++i)
+      out << (i == 0 ? "" : ",") << values[i];
+    out << std::endl;
+  }
+} // namespace sulcus

@@ -1,0 +1,218 @@
+#include <sulcus/base/input_error.h>
+#include <sulcus/solver/solver_parameters.h>
+
+namespace sulcus
+{
+  void
+  NewtonParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    prm.declare_entry("Max iterations",
+                      "20",
+                      Patterns::Integer(1, 1000),
+                      "Newton iterations per step before the step is cut.");
+    prm.declare_entry("Absolute residual tolerance",
+                      "1e-9",
+                      Patterns::Double(0.),
+                      "Converged when |R| is below this times μ_g L^(dim-1) "
+                      "(L the scene's length scale) ...");
+    prm.declare_entry("Relative residual tolerance",
+                      "1e-8",
+                      Patterns::Double(0.),
+                      "... or below this times |R| at the start of the step.");
+    prm.declare_entry("Line search",
+                      "true",
+                      Patterns::Bool(),
+                      "Backtracking on |R| (halving), which also rejects "
+                      "trial states with det F <= 0.");
+    prm.declare_entry("Max line search steps",
+                      "8",
+                      Patterns::Integer(0, 60),
+                      "Halvings before the line search gives up.");
+    prm.declare_entry("Extrapolate",
+                      "true",
+                      Patterns::Bool(),
+                      "Start each step from the linear extrapolation of the "
+                      "last two states (falls back to the last state if that "
+                      "guess is inverted).");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  NewtonParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    max_iterations     = prm.get_integer("Max iterations");
+    absolute_tolerance = prm.get_double("Absolute residual tolerance");
+    relative_tolerance = prm.get_double("Relative residual tolerance");
+    line_search        = prm.get_bool("Line search");
+    max_line_search    = prm.get_integer("Max line search steps");
+    extrapolate        = prm.get_bool("Extrapolate");
+    prm.leave_subsection();
+    if (absolute_tolerance == 0. && relative_tolerance == 0.)
+      throw InputError("Newton/Relative residual tolerance",
+                       "both residual tolerances are zero: Newton could "
+                       "never converge");
+  }
+
+
+
+  void
+  StepParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("End time",
+                      "1",
+                      Patterns::Double(0.),
+                      "Grow from t = 0 to this t (schedules are defined on "
+                      "[0, 1]).");
+    prm.declare_entry("Initial step", "0.02", Patterns::Double(0.), "Δt₀.");
+    prm.declare_entry("Minimum step",
+                      "1e-5",
+                      Patterns::Double(0.),
+                      "Below this Δt the run stops with exit code 3.");
+    prm.declare_entry("Maximum step", "0.05", Patterns::Double(0.), "");
+    prm.declare_entry("Step growth factor",
+                      "1.5",
+                      Patterns::Double(1.),
+                      "Δt is multiplied by this after an easy step.");
+    prm.declare_entry("Easy Newton iterations",
+                      "5",
+                      Patterns::Integer(1),
+                      "A step that converged in at most this many Newton "
+                      "iterations is easy.");
+    prm.declare_entry("Max cutbacks",
+                      "12",
+                      Patterns::Integer(0, 100),
+                      "Consecutive halvings of Δt before the run stops "
+                      "with exit code 3.");
+    prm.declare_entry("Viscosity",
+                      "0",
+                      Patterns::Double(0.),
+                      "η of the pseudo-viscous regularisation (η/Δt) "
+                      "M (u - u_n), in units of μ t / L²; the dissipated "
+                      "energy is reported in statistics.csv.");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  StepParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    end_time      = prm.get_double("End time");
+    initial_step  = prm.get_double("Initial step");
+    minimum_step  = prm.get_double("Minimum step");
+    maximum_step  = prm.get_double("Maximum step");
+    growth_factor = prm.get_double("Step growth factor");
+    easy_newton   = prm.get_integer("Easy Newton iterations");
+    max_cutbacks  = prm.get_integer("Max cutbacks");
+    viscosity     = prm.get_double("Viscosity");
+    prm.leave_subsection();
+    if (!(end_time > 0.))
+      throw InputError("Time stepping/End time", "the end time must be > 0");
+    if (!(initial_step > 0.))
+      throw InputError("Time stepping/Initial step",
+                       "the initial step must be > 0");
+    if (minimum_step > initial_step)
+      throw InputError("Time stepping/Minimum step",
+                       "the minimum step exceeds the initial step");
+    if (maximum_step < initial_step)
+      throw InputError("Time stepping/Maximum step",
+                       "the maximum step is smaller than the initial step");
+  }
+
+
+
+  void
+  LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry("Type",
+                      "auto",
+                      Patterns::Selection("auto|direct|cg|gmres"),
+                      "direct: Trilinos Amesos (KLU). cg: CG with ML AMG "
+                      "and the rigid-body near-null space; falls back to "
+                      "GMRES if CG breaks down on an indefinite tangent. "
+                      "gmres: GMRES with the same AMG. auto: direct below "
+                      "the threshold, cg above.");
+    prm.declare_entry("Direct solver threshold",
+                      "60000",
+                      Patterns::Integer(0),
+                      "auto uses the direct solver up to this many DoFs.");
+    prm.declare_entry("Tolerance",
+                      "1e-3",
+                      Patterns::Double(0., 1.),
+                      "Relative tolerance of the iterative solvers (upper "
+                      "bound of the Eisenstat–Walker forcing term).");
+    prm.declare_entry("Eisenstat-Walker",
+                      "true",
+                      Patterns::Bool(),
+                      "Tighten the inner tolerance as Newton converges "
+                      "(choice 2, γ = 0.9, exponent 2).");
+    prm.declare_entry("Max iterations", "2000", Patterns::Integer(1), "");
+    prm.declare_entry("AMG aggregation threshold",
+                      "1e-4",
+                      Patterns::Double(0., 1.),
+                      "");
+    prm.declare_entry("AMG smoother sweeps", "2", Patterns::Integer(1), "");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    const std::string t = prm.get("Type");
+    type = t == "direct" ? Type::direct :
+           t == "cg"     ? Type::cg :
+           t == "gmres"  ? Type::gmres :
+                           Type::automatic;
+    direct_threshold      = prm.get_integer("Direct solver threshold");
+    tolerance             = prm.get_double("Tolerance");
+    eisenstat_walker      = prm.get_bool("Eisenstat-Walker");
+    max_iterations        = prm.get_integer("Max iterations");
+    aggregation_threshold = prm.get_double("AMG aggregation threshold");
+    smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  OutputParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Interval",
+                      "0.1",
+                      Patterns::Double(0.),
+                      "Write the solution and the surface each time t "
+                      "passes a multiple of this (0: only at the end).");
+    prm.declare_entry("Write solution", "true", Patterns::Bool(), "");
+    prm.declare_entry("Write surface", "true", Patterns::Bool(), "");
+    prm.declare_entry("Write PNG",
+                      "true",
+                      Patterns::Bool(),
+                      "2D: draw the final outline to surface-final.png with "
+                      "gnuplot (skipped with a note if gnuplot is absent).");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    interval       = prm.get_double("Interval");
+    write_solution = prm.get_bool("Write solution");
+    write_surface  = prm.get_bool("Write surface");
+    write_png      = prm.get_bool("Write PNG");
+    prm.leave_subsection();
+  }
+} // namespace sulcus

@@ -1,0 +1,65 @@
+#!/bin/sh
+# Runs one parameter-file test case of sulcus and writes the file "output"
+# that deal.II's test harness compares with NAME.output.
+#
+#   run_case.sh SULCUS NAME.prm
+#
+# Lines of NAME.prm of the form "# test: KEY = VALUE" set
+#   exit = N    the expected exit code (default 0; 2 bad input, 3 failure)
+#   np = N      run under mpirun with N ranks (default: no mpirun)
+#   columns = a,b,c   the statistics.csv columns to compare (default: all
+#               but wall_time_s)
+# The output holds the exit code, the error line (with the directory of the
+# case removed), and statistics.csv with numbers rounded to 6 significant
+# digits and |x| < 1e-10 written as 0, so that it is deterministic.
+exe="$1"
+prm="$2"
+key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
+expect=$(key exit); expect=${expect:-0}
+np=$(key np)
+columns=$(key columns)
+
+rm -rf results
+if [ -n "$np" ]; then
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    mpirun -np "$np" --oversubscribe "$exe" --output-dir results "$prm" \
+    > screen.log 2>&1
+else
+  "$exe" --output-dir results "$prm" > screen.log 2>&1
+fi
+code=$?
+
+dir=$(dirname "$prm")/
+{
+  echo "exit code $code"
+  grep '^sulcus: error:' screen.log | sed "s|$dir||g"
+  if [ -f results/statistics.csv ]; then
+    awk -F, -v want="$columns" '
+      NR == 1 {
+        n = split(want, w, ",")
+        for (i = 1; i <= NF; ++i) {
+          keep[i] = (n == 0) ? ($i != "wall_time_s") : 0
+          for (j = 1; j <= n; ++j) if ($i == w[j]) keep[i] = 1
+        }
+      }
+      {
+        line = ""
+        for (i = 1; i <= NF; ++i) if (keep[i]) {
+          v = $i
+          if (NR > 1) {
+            x = v + 0
+            v = (x < 1e-10 && x > -1e-10) ? "0" : sprintf("%.6g", x)
+          }
+          line = line (line == "" ? "" : ",") v
+        }
+        print line
+      }' results/statistics.csv
+  fi
+} > output
+
+if [ "$code" != "$expect" ]; then
+  echo "expected exit code $expect, got $code; screen output:"
+  cat screen.log
+  exit 1
+fi
+exit 0
