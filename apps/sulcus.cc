@@ -78,13 +78,18 @@ namespace
     return cl;
   }
 
+  /**
+   * Set up and run the problem; a numerical failure comes back in
+   * @p failure once the problem (its timers, its MPI objects) is gone.
+   */
   template <int dim>
   void
-  run(const ProblemParameters &parameters,
-      ParameterHandler        &prm,
-      const CommandLine       &cl,
-      const std::string       &output_dir,
-      const bool               root)
+  run_problem(const ProblemParameters &parameters,
+              ParameterHandler        &prm,
+              const CommandLine       &cl,
+              const std::string       &output_dir,
+              const bool               root,
+              std::string             &failure)
   {
     TeeStream screen(std::cout);
     // Constructing the problem parses the dimension-dependent parameters,
@@ -104,7 +109,24 @@ namespace
         screen.open_file(output_dir + "/log.txt");
       }
     MPI_Barrier(MPI_COMM_WORLD);
-    problem.run();
+    failure = problem.run();
+  }
+
+
+
+  /** Run in @p dim dimensions; throws NumericalFailure after the run. */
+  template <int dim>
+  void
+  run(const ProblemParameters &parameters,
+      ParameterHandler        &prm,
+      const CommandLine       &cl,
+      const std::string       &output_dir,
+      const bool               root)
+  {
+    std::string failure;
+    run_problem<dim>(parameters, prm, cl, output_dir, root, failure);
+    if (!failure.empty())
+      throw NumericalFailure(failure);
   }
 } // namespace
 

@@ -1,15 +1,15 @@
 # Tests use deal.II's harness: NAME.cc or NAME.prm with NAME.output, compared
-# with numdiff. A NAME.prm is run by run_case.sh through the sulcus
-# executable; the case's "# test:" comment lines say what it expects (exit
-# code, number of MPI ranks), see run_case.sh.
-set(TEST_TARGET sulcus)
-set(TEST_LIBRARIES sulcus_lib)
+# with numdiff. A NAME.prm is run by run_case.sh (through the small
+# sulcus_test_case launcher, since the harness runs "TEST_TARGET NAME.prm");
+# the case's "# test:" comment lines say what it expects (exit code, number
+# of MPI ranks, columns to compare), see run_case.sh.
+add_executable(sulcus_test_case run_case_main.cc)
+target_compile_definitions(sulcus_test_case PRIVATE
+  SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh"
+  SULCUS_EXECUTABLE="$<TARGET_FILE:sulcus>")
+add_dependencies(sulcus_test_case sulcus)
 
-file(GLOB _cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.prm)
-foreach(_case ${_cases})
-  get_filename_component(_name ${_case} NAME_WE)
-  set(tests_${_name}_RUNARGS_PREFIX ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh)
-endforeach()
+set(TEST_TARGET sulcus_test_case)
+set(TEST_LIBRARIES sulcus_lib)
 
 deal_ii_pickup_tests()

@@ -10,7 +10,7 @@
 #   columns = a,b,c   the statistics.csv columns to compare (default: all
 #               but wall_time_s)
 # The output holds the exit code, the error line (with the directory of the
-# case removed), and statistics.csv with numbers rounded to 6 significant
+# case removed), and statistics.csv with numbers rounded to 9 significant
 # digits and |x| < 1e-10 written as 0, so that it is deterministic.
 exe="$1"
 prm="$2"
@@ -19,7 +19,7 @@ expect=$(key exit); expect=${expect:-0}
 np=$(key np)
 columns=$(key columns)
 
-rm -rf results
+rm -rf results output
 if [ -n "$np" ]; then
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
     mpirun -np "$np" --oversubscribe "$exe" --output-dir results "$prm" \
@@ -48,7 +48,7 @@ dir=$(dirname "$prm")/
           v = $i
           if (NR > 1) {
             x = v + 0
-            v = (x < 1e-10 && x > -1e-10) ? "0" : sprintf("%.6g", x)
+            v = (x < 1e-10 && x > -1e-10) ? "0" : sprintf("%.9g", x)
           }
           line = line (line == "" ? "" : ",") v
         }

@@ -4,6 +4,7 @@
 #include <sulcus/base/input_error.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -29,6 +30,10 @@ namespace sulcus
     entry      = entry_path;
     auto   fp  = std::make_shared<FunctionParser<dim>>(1);
     double v   = 0.;
+    // deal.II's FunctionParser prints muparser's complaint to std::cerr
+    // before it throws; keep it, so that the user sees one line from us.
+    std::ostringstream    muparser_text;
+    std::streambuf *const cerr_buffer = std::cerr.rdbuf(muparser_text.rdbuf());
     try
       {
         fp->initialize(variables(dim),
@@ -38,6 +43,7 @@ namespace sulcus
       }
     catch (const ExceptionBase &e)
       {
+        std::cerr.rdbuf(cerr_buffer);
         std::ostringstream info;
         e.print_info(info);
         std::string msg = info.str();
@@ -51,6 +57,7 @@ namespace sulcus
                          "cannot parse the expression '" + text +
                            "' (variables: " + variables(dim) + "): " + msg);
       }
+    std::cerr.rdbuf(cerr_buffer);
     // Copies share the (immutable) parser.
     parser = fp;
     if (!std::isfinite(v))

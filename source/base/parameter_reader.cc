@@ -28,6 +28,12 @@ namespace sulcus
       std::ostringstream s;
       e.print_info(s);
       std::string text = s.str();
+      // Collapse the indentation and line breaks of deal.II's messages.
+      std::string compact;
+      for (const char c : text)
+        if (!(c == ' ' && (compact.empty() || compact.back() == ' ')))
+          compact += (c == '\n' ? ' ' : c);
+      text = dealii::Utilities::trim(compact);
       while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
         text.pop_back();
       return text;
@@ -150,20 +156,9 @@ namespace sulcus
             if (entry.empty())
               fail(first_line, "'set' without an entry name");
             const std::string path = join_path(stack, entry);
-            bool              declared = true;
-            try
-              {
-                prm.get(entry);
-              }
-            catch (...)
-              {
-                declared = false;
-              }
-            // A subsection of that name is not an entry.
-            if (!declared || prm.subsection_path_exists({entry}))
+            if (prm.subsection_path_exists({entry}))
               fail(first_line,
-                   "unknown entry '" + path +
-                     "' (sulcus --print-parameters lists all)");
+                   "'" + path + "' is a subsection, not an entry");
             const auto previous = entry_lines.find(path);
             if (previous != entry_lines.end())
               fail(first_line,
@@ -172,6 +167,12 @@ namespace sulcus
             try
               {
                 prm.set(entry, value);
+              }
+            catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
+              {
+                fail(first_line,
+                     "unknown entry '" + path +
+                       "' (sulcus --print-parameters lists all)");
               }
             catch (const dealii::ExceptionBase &e)
               {

@@ -35,6 +35,15 @@ namespace sulcus
         << s % 60;
       return o.str();
     }
+
+    template <int dim>
+    GrowthLaw<dim>
+    parsed_growth_law(ParameterHandler &prm)
+    {
+      GrowthLaw<dim> law;
+      law.parse_parameters(prm);
+      return law;
+    }
   } // namespace
 
 
@@ -49,6 +58,7 @@ namespace sulcus
     , comm(MPI_COMM_WORLD)
     , screen(screen)
     , pcout(screen, Utilities::MPI::this_mpi_process(comm) == 0)
+    , growth(parsed_growth_law<dim>(handler))
     , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
     , scene(prm.scene)
     , triangulation(comm,
@@ -57,9 +67,7 @@ namespace sulcus
     , mapping(prm.degree)
     , quadrature(prm.degree + 1)
     , dof_handler(triangulation)
-  {
-    growth.parse_parameters(handler);
-  }
+  {}
 
 
 
@@ -379,6 +387,10 @@ namespace sulcus
               break;
             alpha *= 0.5;
           }
+        if (prm.newton.verbose)
+          pcout << "    newton " << it << ": |R| = " << norm0 << " -> "
+                << (accepted ? a.residual_norm : -1.) << " (alpha " << alpha
+                << ", tol " << tolerance << ")" << std::endl;
         if (!accepted)
           {
             result.failure =
@@ -615,7 +627,7 @@ namespace sulcus
 
 
   template <int dim>
-  void
+  std::string
   GrowthProblem<dim>::run()
   {
     start = std::chrono::steady_clock::now();
@@ -697,10 +709,11 @@ namespace sulcus
                 write_output(t, true);
                 std::ostringstream s;
                 s << "cannot grow past t = " << t << ": " << r.failure
-                  << " even with dt = " << 2 * dt
-                  << " after " << consecutive_cutbacks
+                  << " even with dt = " << 2 * dt << " after "
+                  << consecutive_cutbacks
                   << " cut-backs; the last converged state is written";
-                throw NumericalFailure(s.str());
+                timer.print_summary();
+                return s.str();
               }
           }
       }
@@ -709,6 +722,7 @@ namespace sulcus
       pcout << "note: no self-contact of the outer surface up to t = " << t
             << std::endl;
     timer.print_summary();
+    return std::string();
   }
 
 

@@ -35,6 +35,11 @@ namespace sulcus
                       "Start each step from the linear extrapolation of the "
                       "last two states (falls back to the last state if that "
                       "guess is inverted).");
+    prm.declare_entry("Verbose",
+                      "false",
+                      Patterns::Bool(),
+                      "Print |R| and the line-search step of every Newton "
+                      "iteration.");
     prm.leave_subsection();
   }
 
@@ -50,6 +55,7 @@ namespace sulcus
     line_search        = prm.get_bool("Line search");
     max_line_search    = prm.get_integer("Max line search steps");
     extrapolate        = prm.get_bool("Extrapolate");
+    verbose            = prm.get_bool("Verbose");
     prm.leave_subsection();
     if (absolute_tolerance == 0. && relative_tolerance == 0.)
       throw InputError("Newton/Relative residual tolerance",

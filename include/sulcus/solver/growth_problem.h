@@ -54,10 +54,12 @@ namespace sulcus
     ~GrowthProblem();
 
     /**
-     * Grow from t = 0 to the end time. Throws NumericalFailure (after
-     * writing the last good state) if step control cannot recover.
+     * Grow from t = 0 to the end time. Returns an empty string on success,
+     * or, if step control could not recover, what went wrong (after writing
+     * the last good state). It does not throw for that, so that the timers
+     * and MPI can finish cleanly before the caller reports the failure.
      */
-    void
+    std::string
     run();
 
   private:
@@ -114,10 +116,11 @@ namespace sulcus
     MPI_Comm          comm;
     std::ostream     &screen;
     ConditionalOStream pcout;
-    TimerOutput        timer;
-
-    Scene<dim>     scene;
+    /** Parsed first: a bad entry must throw before any MPI object exists. */
     GrowthLaw<dim> growth;
+    TimerOutput    timer;
+
+    Scene<dim> scene;
 
     parallel::distributed::Triangulation<dim> triangulation;
     FESystem<dim>                             fe;

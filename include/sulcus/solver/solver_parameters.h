@@ -23,6 +23,7 @@ namespace sulcus
     bool         line_search        = true;
     unsigned int max_line_search    = 8;
     bool         extrapolate        = true;
+    bool         verbose            = false;
   };
 
   /** Adaptive steps in t with cut-back (DESIGN.md §4). */
