@@ -38,37 +38,37 @@ namespace
   {
     CommandLine cl;
     for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if (a == "--print-parameters")
+        cl.print_parameters = true;
+      else if (a == "--validate")
+        cl.validate = true;
+      else if (a == "--output-dir")
       {
-        const std::string a = argv[i];
-        if (a == "--print-parameters")
-          cl.print_parameters = true;
-        else if (a == "--validate")
-          cl.validate = true;
-        else if (a == "--output-dir")
-          {
-            if (i + 1 >= argc)
-              throw InputError("<command line>", 0, "--output-dir needs DIR");
-            cl.output_dir = argv[++i];
-          }
-        else if (a == "--help" || a == "-h")
-          {
-            cl.print_parameters = false;
-            cl.file.clear();
-            throw InputError("<command line>",
-                             0,
-                             "usage: sulcus [--print-parameters] [--validate] "
-                             "[--output-dir DIR] FILE.prm");
-          }
-        else if (!a.empty() && a[0] == '-')
-          throw InputError("<command line>", 0, "unknown option '" + a + "'");
-        else if (cl.file.empty())
-          cl.file = a;
-        else
-          throw InputError("<command line>",
-                           0,
-                           "more than one parameter file given ('" + cl.file +
-                             "' and '" + a + "')");
+        if (i + 1 >= argc)
+          throw InputError("<command line>", 0, "--output-dir needs DIR");
+        cl.output_dir = argv[++i];
       }
+      else if (a == "--help" || a == "-h")
+      {
+        cl.print_parameters = false;
+        cl.file.clear();
+        throw InputError("<command line>",
+                         0,
+                         "usage: sulcus [--print-parameters] [--validate] "
+                         "[--output-dir DIR] FILE.prm");
+      }
+      else if (!a.empty() && a[0] == '-')
+        throw InputError("<command line>", 0, "unknown option '" + a + "'");
+      else if (cl.file.empty())
+        cl.file = a;
+      else
+        throw InputError("<command line>",
+                         0,
+                         "more than one parameter file given ('" + cl.file
+                           + "' and '" + a + "')");
+    }
     if (cl.file.empty() && !cl.print_parameters)
       throw InputError("<command line>",
                        0,
@@ -96,18 +96,18 @@ namespace
     // so --validate checks those too.
     GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
     if (cl.validate)
-      {
-        if (root)
-          std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
-        return;
-      }
+    {
+      if (root)
+        std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
+      return;
+    }
     if (root)
-      {
-        std::filesystem::create_directories(output_dir);
-        std::ofstream used(output_dir + "/parameters.prm");
-        prm.print_parameters(used, ParameterHandler::ShortPRM);
-        screen.open_file(output_dir + "/log.txt");
-      }
+    {
+      std::filesystem::create_directories(output_dir);
+      std::ofstream used(output_dir + "/parameters.prm");
+      prm.print_parameters(used, ParameterHandler::ShortPRM);
+      screen.open_file(output_dir + "/log.txt");
+    }
     MPI_Barrier(MPI_COMM_WORLD);
     failure = problem.run();
   }
@@ -136,54 +136,54 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const bool                               root
+    = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
 
   dealii::ParameterHandler prm;
   ProblemParameters::declare_parameters(prm);
   ParameterReader reader(prm);
   try
+  {
+    const CommandLine cl = parse_command_line(argc, argv);
+    if (cl.print_parameters)
     {
-      const CommandLine cl = parse_command_line(argc, argv);
-      if (cl.print_parameters)
-        {
-          if (root)
-            prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
-          return 0;
-        }
-      reader.read_file(cl.file);
-      ProblemParameters parameters;
-      parameters.parse_parameters(prm);
-
-      std::string output_dir = cl.output_dir;
-      if (output_dir.empty())
-        output_dir = parameters.output_directory;
-      if (output_dir.empty())
-        output_dir =
-          "output/" + std::filesystem::path(cl.file).stem().string();
-
-      if (parameters.dimension == 2)
-        run<2>(parameters, prm, cl, output_dir, root);
-      else
-        run<3>(parameters, prm, cl, output_dir, root);
+      if (root)
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+      return 0;
     }
+    reader.read_file(cl.file);
+    ProblemParameters parameters;
+    parameters.parse_parameters(prm);
+
+    std::string output_dir = cl.output_dir;
+    if (output_dir.empty())
+      output_dir = parameters.output_directory;
+    if (output_dir.empty())
+      output_dir = "output/" + std::filesystem::path(cl.file).stem().string();
+
+    if (parameters.dimension == 2)
+      run<2>(parameters, prm, cl, output_dir, root);
+    else
+      run<3>(parameters, prm, cl, output_dir, root);
+  }
   catch (const InputError &e)
-    {
-      if (root)
-        std::cerr << "sulcus: error: " << reader.locate(e).located_message()
-                  << std::endl;
-      return 2;
-    }
+  {
+    if (root)
+      std::cerr << "sulcus: error: " << reader.locate(e).located_message()
+                << std::endl;
+    return 2;
+  }
   catch (const NumericalFailure &e)
-    {
-      if (root)
-        std::cerr << "sulcus: error: numerical failure: " << e.what()
-                  << std::endl;
-      return 3;
-    }
+  {
+    if (root)
+      std::cerr << "sulcus: error: numerical failure: " << e.what()
+                << std::endl;
+    return 3;
+  }
   catch (const std::exception &e)
-    {
-      std::cerr << "sulcus: error: internal error: " << e.what() << std::endl;
-      return 1;
-    }
+  {
+    std::cerr << "sulcus: error: internal error: " << e.what() << std::endl;
+    return 1;
+  }
   return 0;
 }

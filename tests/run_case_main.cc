@@ -9,10 +9,10 @@ int
 main(int argc, char **argv)
 {
   if (argc != 2)
-    {
-      std::fprintf(stderr, "usage: %s NAME.prm\n", argv[0]);
-      return 2;
-    }
+  {
+    std::fprintf(stderr, "usage: %s NAME.prm\n", argv[0]);
+    return 2;
+  }
   execl("/bin/sh",
         "sh",
         SULCUS_RUN_CASE,

@@ -62,34 +62,33 @@ namespace
   {
     double worst_P = 0., worst_C = 0.;
     for (unsigned int trial = 0; trial < 20; ++trial)
-      {
-        const Tensor<2, dim>    F  = random_F<dim>();
-        const GrowthTensor<dim> G  = random_G<dim>();
-        const double            mu = uniform(0.5, 3.), kappa = 5. * mu;
-        MaterialResponse<dim>   r;
-        AssertThrow(NeoHookeanGrowth<dim>::evaluate(F, G, mu, kappa, true, r),
-                    ExcInternalError());
-        const double eps = 1e-6;
-        for (unsigned int k = 0; k < dim; ++k)
-          for (unsigned int l = 0; l < dim; ++l)
-            {
-              Tensor<2, dim> Fp = F, Fm = F;
-              Fp[k][l] += eps;
-              Fm[k][l] -= eps;
-              MaterialResponse<dim> rp, rm;
-              NeoHookeanGrowth<dim>::evaluate(Fp, G, mu, kappa, false, rp);
-              NeoHookeanGrowth<dim>::evaluate(Fm, G, mu, kappa, false, rm);
-              const double dE = (rp.energy - rm.energy) / (2. * eps);
-              worst_P = std::max(worst_P,
-                                 std::abs(dE - r.P[k][l]) / r.P.norm());
-              const Tensor<2, dim> dP = (rp.P - rm.P) / (2. * eps);
-              for (unsigned int i = 0; i < dim; ++i)
-                for (unsigned int j = 0; j < dim; ++j)
-                  worst_C = std::max(worst_C,
-                                     std::abs(dP[i][j] - r.dP_dF[i][j][k][l]) /
-                                       r.dP_dF.norm());
-            }
-      }
+    {
+      const Tensor<2, dim>    F  = random_F<dim>();
+      const GrowthTensor<dim> G  = random_G<dim>();
+      const double            mu = uniform(0.5, 3.), kappa = 5. * mu;
+      MaterialResponse<dim>   r;
+      AssertThrow(NeoHookeanGrowth<dim>::evaluate(F, G, mu, kappa, true, r),
+                  ExcInternalError());
+      const double eps = 1e-6;
+      for (unsigned int k = 0; k < dim; ++k)
+        for (unsigned int l = 0; l < dim; ++l)
+        {
+          Tensor<2, dim> Fp = F, Fm = F;
+          Fp[k][l] += eps;
+          Fm[k][l] -= eps;
+          MaterialResponse<dim> rp, rm;
+          NeoHookeanGrowth<dim>::evaluate(Fp, G, mu, kappa, false, rp);
+          NeoHookeanGrowth<dim>::evaluate(Fm, G, mu, kappa, false, rm);
+          const double dE = (rp.energy - rm.energy) / (2. * eps);
+          worst_P = std::max(worst_P, std::abs(dE - r.P[k][l]) / r.P.norm());
+          const Tensor<2, dim> dP = (rp.P - rm.P) / (2. * eps);
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+              worst_C = std::max(worst_C,
+                                 std::abs(dP[i][j] - r.dP_dF[i][j][k][l])
+                                   / r.dP_dF.norm());
+        }
+    }
     deallog << dim << "D: P vs dW/dF relative error < 1e-6: "
             << (worst_P < 1e-6 ? "yes" : "NO") << std::endl;
     deallog << dim << "D: dP/dF vs dP finite difference relative error < 1e-6: "
@@ -102,24 +101,24 @@ namespace
   {
     double worst = 0.;
     for (unsigned int trial = 0; trial < 20; ++trial)
-      {
-        const GrowthTensor<dim> G = random_G<dim>();
-        MaterialResponse<dim>   r;
-        NeoHookeanGrowth<dim>::evaluate(G.tensor(), G, 1., 5., false, r);
-        worst = std::max(worst, r.P.norm() + std::abs(r.energy));
-      }
+    {
+      const GrowthTensor<dim> G = random_G<dim>();
+      MaterialResponse<dim>   r;
+      NeoHookeanGrowth<dim>::evaluate(G.tensor(), G, 1., 5., false, r);
+      worst = std::max(worst, r.P.norm() + std::abs(r.energy));
+    }
     deallog << dim << "D: |P| + |W| at F = G below 1e-12: "
             << (worst < 1e-12 ? "yes" : "NO") << std::endl;
     // det A <= 0 is refused, not evaluated.
     Tensor<2, dim> F = unit_symmetric_tensor<dim>();
     F[0][0]          = -1.;
     MaterialResponse<dim> r;
-    deallog << dim << "D: inverted F refused: "
-            << (!NeoHookeanGrowth<dim>::evaluate(F, random_G<dim>(), 1., 5.,
-                                                 false, r) ?
-                  "yes" :
-                  "NO")
-            << std::endl;
+    deallog
+      << dim << "D: inverted F refused: "
+      << (!NeoHookeanGrowth<dim>::evaluate(F, random_G<dim>(), 1., 5., false, r)
+            ? "yes"
+            : "NO")
+      << std::endl;
   }
 
   void
@@ -140,17 +139,16 @@ namespace
     law.parse_parameters(prm);
     double worst = 0.;
     for (const double t : {0.1, 0.5, 1.})
+    {
+      law.set_time(t, profile);
+      for (const double d : {0., 0.05, 0.1, 0.2})
       {
-        law.set_time(t, profile);
-        for (const double d : {0., 0.05, 0.1, 0.2})
-          {
-            GrowthPoint<2> p;
-            p.distance = d;
-            const double exact =
-              std::exp(1.9 * t * profile.cortex_weight(d, 0.1));
-            worst = std::max(worst, std::abs(law.stretch(p) - exact) / exact);
-          }
+        GrowthPoint<2> p;
+        p.distance         = d;
+        const double exact = std::exp(1.9 * t * profile.cortex_weight(d, 0.1));
+        worst = std::max(worst, std::abs(law.stretch(p) - exact) / exact);
       }
+    }
     deallog << "rate schedule with constant h exact to 1e-12: "
             << (worst < 1e-12 ? "yes" : "NO") << std::endl;
     law.set_time(1., profile);
@@ -166,41 +164,39 @@ namespace
     ParameterHandler prm;
     SceneParameters::declare_parameters(prm);
     for (const unsigned int refinements : {2u, 3u, 4u, 5u})
+    {
+      SceneParameters sp;
+      sp.semi_axes          = {1., 1.};
+      sp.global_refinements = refinements;
+      sp.cortex_refinements = 0;
+      Scene<2>                                scene(sp);
+      parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
+      scene.create_coarse_mesh(tria);
+      tria.refine_global(refinements);
+      SurfaceDistance<2> distance;
+      distance.reinit(tria, scene.outer_surface_ids());
+      double worst_brute = 0., worst_exact = 0.;
+      for (unsigned int i = 0; i < 200; ++i)
       {
-        SceneParameters sp;
-        sp.semi_axes          = {1., 1.};
-        sp.global_refinements = refinements;
-        sp.cortex_refinements = 0;
-        Scene<2> scene(sp);
-        parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-        scene.create_coarse_mesh(tria);
-        tria.refine_global(refinements);
-        SurfaceDistance<2> distance;
-        distance.reinit(tria, scene.outer_surface_ids());
-        double worst_brute = 0., worst_exact = 0.;
-        for (unsigned int i = 0; i < 200; ++i)
-          {
-            const double r = uniform(0., 0.99), a = uniform(0., 2. * M_PI);
-            const Point<2> p(r * std::cos(a), r * std::sin(a));
-            Tensor<1, 2>   n;
-            const double   d = distance.distance(p, &n);
-            double         brute = 1e300;
-            for (const auto &s : distance.simplices())
-              {
-                const Tensor<1, 2> ab = s[1] - s[0];
-                double t = std::clamp(((p - s[0]) * ab) / ab.norm_square(),
-                                      0.,
-                                      1.);
-                brute    = std::min(brute, p.distance(s[0] + t * ab));
-              }
-            worst_brute = std::max(worst_brute, std::abs(d - brute));
-            worst_exact = std::max(worst_exact, std::abs(d - (1. - r)));
-          }
-        deallog << "disk, " << distance.n_simplices()
-                << " boundary segments: R-tree = brute force: "
-                << (worst_brute < 1e-14 ? "yes" : "NO")
-                << ", max |d - (1 - r)| = " << worst_exact << std::endl;
+        const double   r = uniform(0., 0.99), a = uniform(0., 2. * M_PI);
+        const Point<2> p(r * std::cos(a), r * std::sin(a));
+        Tensor<1, 2>   n;
+        const double   d     = distance.distance(p, &n);
+        double         brute = 1e300;
+        for (const auto &s : distance.simplices())
+        {
+          const Tensor<1, 2> ab = s[1] - s[0];
+          double t = std::clamp(((p - s[0]) * ab) / ab.norm_square(), 0., 1.);
+          brute    = std::min(brute, p.distance(s[0] + t * ab));
+        }
+        worst_brute = std::max(worst_brute, std::abs(d - brute));
+        worst_exact = std::max(worst_exact, std::abs(d - (1. - r)));
       }
+      deallog << "disk, " << distance.n_simplices()
+              << " boundary segments: R-tree = brute force: "
+              << (worst_brute < 1e-14 ? "yes" : "NO")
+              << ", max |d - (1 - r)| = " << worst_exact << std::endl;
+    }
   }
 } // namespace
 

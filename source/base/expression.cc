@@ -35,35 +35,35 @@ namespace sulcus
     std::ostringstream    muparser_text;
     std::streambuf *const cerr_buffer = std::cerr.rdbuf(muparser_text.rdbuf());
     try
-      {
-        fp->initialize(variables(dim),
-                       text,
-                       std::map<std::string, double>{{"pi", M_PI}});
-        v = fp->value(Point<dim>());
-      }
+    {
+      fp->initialize(variables(dim),
+                     text,
+                     std::map<std::string, double>{{"pi", M_PI}});
+      v = fp->value(Point<dim>());
+    }
     catch (const ExceptionBase &e)
-      {
-        std::cerr.rdbuf(cerr_buffer);
-        std::ostringstream info;
-        e.print_info(info);
-        std::string msg = info.str();
-        // Keep the first line of muparser's explanation.
-        const auto nl = msg.find_first_not_of("\n ");
-        msg           = msg.substr(nl == std::string::npos ? 0 : nl);
-        for (auto &c : msg)
-          if (c == '\n')
-            c = ' ';
-        throw InputError(entry_path,
-                         "cannot parse the expression '" + text +
-                           "' (variables: " + variables(dim) + "): " + msg);
-      }
+    {
+      std::cerr.rdbuf(cerr_buffer);
+      std::ostringstream info;
+      e.print_info(info);
+      std::string msg = info.str();
+      // Keep the first line of muparser's explanation.
+      const auto nl = msg.find_first_not_of("\n ");
+      msg           = msg.substr(nl == std::string::npos ? 0 : nl);
+      for (auto &c : msg)
+        if (c == '\n')
+          c = ' ';
+      throw InputError(entry_path,
+                       "cannot parse the expression '" + text
+                         + "' (variables: " + variables(dim) + "): " + msg);
+    }
     std::cerr.rdbuf(cerr_buffer);
     // Copies share the (immutable) parser.
     parser = fp;
     if (!std::isfinite(v))
       throw InputError(entry_path,
-                       "the expression '" + text +
-                         "' is not finite at the origin");
+                       "the expression '" + text
+                         + "' is not finite at the origin");
   }
 
 

@@ -4,22 +4,24 @@ namespace sulcus
 {
   InputError::InputError(const std::string &entry_path,
                          const std::string &message)
-    : std::runtime_error(message)
-    , path(entry_path)
-    , line_number(0)
-    , text(message)
-  {}
+      : std::runtime_error(message)
+      , path(entry_path)
+      , line_number(0)
+      , text(message)
+  {
+  }
 
 
 
   InputError::InputError(const std::string &file,
                          const unsigned int line,
                          const std::string &message)
-    : std::runtime_error(message)
-    , file_name(file)
-    , line_number(line)
-    , text(message)
-  {}
+      : std::runtime_error(message)
+      , file_name(file)
+      , line_number(line)
+      , text(message)
+  {
+  }
 
 
 
@@ -67,6 +69,7 @@ namespace sulcus
 
 
   NumericalFailure::NumericalFailure(const std::string &message)
-    : std::runtime_error(message)
-  {}
+      : std::runtime_error(message)
+  {
+  }
 } // namespace sulcus

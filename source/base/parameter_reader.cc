@@ -43,8 +43,9 @@ namespace sulcus
 
 
   ParameterReader::ParameterReader(dealii::ParameterHandler &prm)
-    : prm(prm)
-  {}
+      : prm(prm)
+  {
+  }
 
 
 
@@ -62,19 +63,19 @@ namespace sulcus
 
 
   void
-  ParameterReader::read_string(const std::string &text,
-                               const std::string &name)
+  ParameterReader::read_string(const std::string &text, const std::string &name)
   {
     file = name;
     entry_lines.clear();
 
-    std::vector<std::string> stack;
+    std::vector<std::string>  stack;
     std::vector<unsigned int> stack_lines;
     std::istringstream        in(text);
     std::string               raw;
     unsigned int              line_no = 0;
 
-    auto fail = [&](const unsigned int line, const std::string &what) {
+    auto fail = [&](const unsigned int line, const std::string &what)
+    {
       // Leave the handler at the top level whatever happened.
       for (std::size_t i = 0; i < stack.size(); ++i)
         prm.leave_subsection();
@@ -83,122 +84,119 @@ namespace sulcus
     };
 
     while (std::getline(in, raw))
+    {
+      ++line_no;
+      const unsigned int first_line = line_no;
+      std::string        line       = raw;
+      // Continuation lines end in a backslash.
+      while (!line.empty() && line.back() == '\\')
       {
+        line.pop_back();
+        std::string next;
+        if (!std::getline(in, next))
+          fail(first_line, "the file ends after a line continuation '\\'");
         ++line_no;
-        const unsigned int first_line = line_no;
-        std::string        line       = raw;
-        // Continuation lines end in a backslash.
-        while (!line.empty() && line.back() == '\\')
-          {
-            line.pop_back();
-            std::string next;
-            if (!std::getline(in, next))
-              fail(first_line, "the file ends after a line continuation '\\'");
-            ++line_no;
-            line += next;
-          }
-        // Strip comments; '\#' stands for a literal '#'.
-        std::string stripped;
-        for (std::size_t i = 0; i < line.size(); ++i)
-          {
-            if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '#')
-              {
-                stripped += '#';
-                ++i;
-              }
-            else if (line[i] == '#')
-              break;
-            else
-              stripped += line[i];
-          }
-        stripped = dealii::Utilities::trim(stripped);
-        if (stripped.empty())
-          continue;
-
-        std::istringstream words(stripped);
-        std::string        keyword;
-        words >> keyword;
-        std::string rest;
-        std::getline(words, rest);
-        rest = dealii::Utilities::trim(rest);
-
-        if (keyword == "subsection")
-          {
-            if (rest.empty())
-              fail(first_line, "'subsection' without a name");
-            if (!prm.subsection_path_exists({rest}))
-              fail(first_line,
-                   "unknown subsection '" + join_path(stack, rest) +
-                     "' (sulcus --print-parameters lists all)");
-            prm.enter_subsection(rest);
-            stack.push_back(rest);
-            stack_lines.push_back(first_line);
-          }
-        else if (keyword == "end")
-          {
-            if (!rest.empty())
-              fail(first_line, "unexpected text after 'end': " + rest);
-            if (stack.empty())
-              fail(first_line, "'end' without a matching 'subsection'");
-            prm.leave_subsection();
-            stack.pop_back();
-            stack_lines.pop_back();
-          }
-        else if (keyword == "set")
-          {
-            const auto eq = rest.find('=');
-            if (eq == std::string::npos)
-              fail(first_line, "expected 'set NAME = VALUE', found no '='");
-            const std::string entry =
-              dealii::Utilities::trim(rest.substr(0, eq));
-            const std::string value =
-              dealii::Utilities::trim(rest.substr(eq + 1));
-            if (entry.empty())
-              fail(first_line, "'set' without an entry name");
-            const std::string path = join_path(stack, entry);
-            if (prm.subsection_path_exists({entry}))
-              fail(first_line,
-                   "'" + path + "' is a subsection, not an entry");
-            const auto previous = entry_lines.find(path);
-            if (previous != entry_lines.end())
-              fail(first_line,
-                   "entry '" + path + "' is set twice (first at line " +
-                     std::to_string(previous->second) + ")");
-            try
-              {
-                prm.set(entry, value);
-              }
-            catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
-              {
-                fail(first_line,
-                     "unknown entry '" + path +
-                       "' (sulcus --print-parameters lists all)");
-              }
-            catch (const dealii::ExceptionBase &e)
-              {
-                fail(first_line,
-                     "invalid value for '" + path + "': " + short_info(e));
-              }
-            entry_lines[path] = first_line;
-          }
-        else if (keyword == "include")
-          fail(first_line, "'include' is not supported; use one file");
-        else
-          fail(first_line,
-               "cannot read this line: expected 'set', 'subsection' or "
-               "'end', found '" +
-                 keyword + "'");
+        line += next;
       }
+      // Strip comments; '\#' stands for a literal '#'.
+      std::string stripped;
+      for (std::size_t i = 0; i < line.size(); ++i)
+      {
+        if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '#')
+        {
+          stripped += '#';
+          ++i;
+        }
+        else if (line[i] == '#')
+          break;
+        else
+          stripped += line[i];
+      }
+      stripped = dealii::Utilities::trim(stripped);
+      if (stripped.empty())
+        continue;
+
+      std::istringstream words(stripped);
+      std::string        keyword;
+      words >> keyword;
+      std::string rest;
+      std::getline(words, rest);
+      rest = dealii::Utilities::trim(rest);
+
+      if (keyword == "subsection")
+      {
+        if (rest.empty())
+          fail(first_line, "'subsection' without a name");
+        if (!prm.subsection_path_exists({rest}))
+          fail(first_line,
+               "unknown subsection '" + join_path(stack, rest)
+                 + "' (sulcus --print-parameters lists all)");
+        prm.enter_subsection(rest);
+        stack.push_back(rest);
+        stack_lines.push_back(first_line);
+      }
+      else if (keyword == "end")
+      {
+        if (!rest.empty())
+          fail(first_line, "unexpected text after 'end': " + rest);
+        if (stack.empty())
+          fail(first_line, "'end' without a matching 'subsection'");
+        prm.leave_subsection();
+        stack.pop_back();
+        stack_lines.pop_back();
+      }
+      else if (keyword == "set")
+      {
+        const auto eq = rest.find('=');
+        if (eq == std::string::npos)
+          fail(first_line, "expected 'set NAME = VALUE', found no '='");
+        const std::string entry = dealii::Utilities::trim(rest.substr(0, eq));
+        const std::string value = dealii::Utilities::trim(rest.substr(eq + 1));
+        if (entry.empty())
+          fail(first_line, "'set' without an entry name");
+        const std::string path = join_path(stack, entry);
+        if (prm.subsection_path_exists({entry}))
+          fail(first_line, "'" + path + "' is a subsection, not an entry");
+        const auto previous = entry_lines.find(path);
+        if (previous != entry_lines.end())
+          fail(first_line,
+               "entry '" + path + "' is set twice (first at line "
+                 + std::to_string(previous->second) + ")");
+        try
+        {
+          prm.set(entry, value);
+        }
+        catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
+        {
+          fail(first_line,
+               "unknown entry '" + path
+                 + "' (sulcus --print-parameters lists all)");
+        }
+        catch (const dealii::ExceptionBase &e)
+        {
+          fail(first_line,
+               "invalid value for '" + path + "': " + short_info(e));
+        }
+        entry_lines[path] = first_line;
+      }
+      else if (keyword == "include")
+        fail(first_line, "'include' is not supported; use one file");
+      else
+        fail(first_line,
+             "cannot read this line: expected 'set', 'subsection' or "
+             "'end', found '"
+               + keyword + "'");
+    }
 
     if (!stack.empty())
-      {
-        const unsigned int open_line = stack_lines.back();
-        const std::string  open_name = stack.back();
-        fail(open_line,
-             "subsection '" + open_name +
-               "' is never closed with 'end' (file ends at line " +
-               std::to_string(line_no) + ")");
-      }
+    {
+      const unsigned int open_line = stack_lines.back();
+      const std::string  open_name = stack.back();
+      fail(open_line,
+           "subsection '" + open_name
+             + "' is never closed with 'end' (file ends at line "
+             + std::to_string(line_no) + ")");
+    }
   }
 
 
@@ -220,10 +218,9 @@ namespace sulcus
     const unsigned int line = line_of(error.entry_path());
     return InputError(file,
                       line,
-                      (line == 0 ? "(default of '" + error.entry_path() +
-                                     "') "
-                                 : std::string()) +
-                        error.message());
+                      (line == 0 ? "(default of '" + error.entry_path() + "') "
+                                 : std::string())
+                        + error.message());
   }
 
 

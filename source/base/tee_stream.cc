@@ -3,9 +3,10 @@
 namespace sulcus
 {
   TeeStream::Buffer::Buffer(std::streambuf *a, std::streambuf *b)
-    : second(b)
-    , first(a)
-  {}
+      : second(b)
+      , first(a)
+  {
+  }
 
 
 
@@ -46,8 +47,8 @@ namespace sulcus
 
 
   TeeStream::TeeStream(std::ostream &screen)
-    : std::ostream(nullptr)
-    , buffer(screen.rdbuf(), nullptr)
+      : std::ostream(nullptr)
+      , buffer(screen.rdbuf(), nullptr)
   {
     rdbuf(&buffer);
   }

@@ -6,9 +6,10 @@ namespace sulcus
 {
   template <int dim>
   EllipsoidManifold<dim>::EllipsoidManifold(const Tensor<1, dim> &semi_axes)
-    : axes(semi_axes)
-    , sphere(Point<dim>())
-  {}
+      : axes(semi_axes)
+      , sphere(Point<dim>())
+  {
+  }
 
 
 

@@ -72,26 +72,25 @@ namespace sulcus
 
 
   void
-  SceneParameters::parse_parameters(ParameterHandler &prm,
+  SceneParameters::parse_parameters(ParameterHandler  &prm,
                                     const unsigned int dim)
   {
     prm.enter_subsection("Scene");
-    type = prm.get("Type") == "layer" ? Type::layer : Type::ellipsoid;
-    semi_axes =
-      Utilities::string_to_double(Utilities::split_string_list(
-        prm.get("Semi-axes")));
+    type      = prm.get("Type") == "layer" ? Type::layer : Type::ellipsoid;
+    semi_axes = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Semi-axes")));
     layer_width = prm.get_double("Layer width");
     layer_depth = prm.get_double("Layer depth");
-    lateral     = prm.get("Lateral boundary") == "sliding" ? Lateral::sliding :
-                                                             Lateral::periodic;
+    lateral     = prm.get("Lateral boundary") == "sliding" ? Lateral::sliding
+                                                           : Lateral::periodic;
     prm.leave_subsection();
 
     if (type == Type::ellipsoid && semi_axes.size() != dim)
       throw InputError("Scene/Semi-axes",
-                       std::to_string(semi_axes.size()) +
-                         " semi-axes given, but Dimension = " +
-                         std::to_string(dim) + " needs " +
-                         std::to_string(dim));
+                       std::to_string(semi_axes.size())
+                         + " semi-axes given, but Dimension = "
+                         + std::to_string(dim) + " needs "
+                         + std::to_string(dim));
     for (const double a : semi_axes)
       if (!(a > 0.))
         throw InputError("Scene/Semi-axes", "semi-axes must be positive");
@@ -115,8 +114,9 @@ namespace sulcus
 
   template <int dim>
   Scene<dim>::Scene(const SceneParameters &parameters)
-    : prm(parameters)
-  {}
+      : prm(parameters)
+  {
+  }
 
 
 
@@ -126,77 +126,76 @@ namespace sulcus
     parallel::distributed::Triangulation<dim> &tria) const
   {
     if (prm.type == SceneParameters::Type::ellipsoid)
-      {
-        Tensor<1, dim> axes;
-        for (unsigned int d = 0; d < dim; ++d)
-          axes[d] = prm.semi_axes[d];
-        GridGenerator::hyper_ball(tria, Point<dim>(), 1.);
-        tria.reset_all_manifolds();
-        GridTools::transform(
-          [&axes](const Point<dim> &p) {
-            Point<dim> q;
-            for (unsigned int d = 0; d < dim; ++d)
-              q[d] = p[d] * axes[d];
-            return q;
-          },
-          tria);
-        tria.set_all_manifold_ids(1);
-        tria.set_all_manifold_ids_on_boundary(0);
-        tria.set_manifold(0, EllipsoidManifold<dim>(axes));
-        TransfiniteInterpolationManifold<dim> interior;
-        interior.initialize(tria);
-        tria.set_manifold(1, interior);
-        for (const auto &cell : tria.active_cell_iterators())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              cell->face(f)->set_boundary_id(BoundaryId::outer);
-      }
+    {
+      Tensor<1, dim> axes;
+      for (unsigned int d = 0; d < dim; ++d)
+        axes[d] = prm.semi_axes[d];
+      GridGenerator::hyper_ball(tria, Point<dim>(), 1.);
+      tria.reset_all_manifolds();
+      GridTools::transform(
+        [&axes](const Point<dim> &p)
+        {
+          Point<dim> q;
+          for (unsigned int d = 0; d < dim; ++d)
+            q[d] = p[d] * axes[d];
+          return q;
+        },
+        tria);
+      tria.set_all_manifold_ids(1);
+      tria.set_all_manifold_ids_on_boundary(0);
+      tria.set_manifold(0, EllipsoidManifold<dim>(axes));
+      TransfiniteInterpolationManifold<dim> interior;
+      interior.initialize(tria);
+      tria.set_manifold(1, interior);
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            cell->face(f)->set_boundary_id(BoundaryId::outer);
+    }
     else
+    {
+      // Cells of aspect ratio close to 1: as many across the width as
+      // the width holds depths.
+      std::vector<unsigned int> reps(dim, 1);
+      Point<dim>                lo, hi;
+      for (unsigned int d = 0; d + 1 < dim; ++d)
       {
-        // Cells of aspect ratio close to 1: as many across the width as
-        // the width holds depths.
-        std::vector<unsigned int> reps(dim, 1);
-        Point<dim>                lo, hi;
-        for (unsigned int d = 0; d + 1 < dim; ++d)
-          {
-            reps[d] = std::max(1u,
-                               static_cast<unsigned int>(
-                                 std::round(prm.layer_width / prm.layer_depth)));
-            lo[d]   = -prm.layer_width / 2.;
-            hi[d]   = prm.layer_width / 2.;
-          }
-        lo[dim - 1] = -prm.layer_depth;
-        hi[dim - 1] = 0.;
-        GridGenerator::subdivided_hyper_rectangle(tria, reps, lo, hi, true);
-        // colorize: x- 0, x+ 1, y- 2, y+ 3, z- 4, z+ 5.
-        for (const auto &cell : tria.active_cell_iterators())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              {
-                const unsigned int id = cell->face(f)->boundary_id();
-                if (id == 2 * (dim - 1) + 1)
-                  cell->face(f)->set_boundary_id(BoundaryId::outer);
-                else if (id == 2 * (dim - 1))
-                  cell->face(f)->set_boundary_id(BoundaryId::bottom);
-                else
-                  cell->face(f)->set_boundary_id(BoundaryId::side_first + id);
-              }
-        if (prm.lateral == SceneParameters::Lateral::periodic)
-          {
-            std::vector<GridTools::PeriodicFacePair<
-              typename parallel::distributed::Triangulation<
-                dim>::cell_iterator>>
-              pairs;
-            for (unsigned int d = 0; d + 1 < dim; ++d)
-              GridTools::collect_periodic_faces(tria,
-                                                BoundaryId::side_first + 2 * d,
-                                                BoundaryId::side_first + 2 * d +
-                                                  1,
-                                                d,
-                                                pairs);
-            tria.add_periodicity(pairs);
-          }
+        reps[d] = std::max(1u,
+                           static_cast<unsigned int>(
+                             std::round(prm.layer_width / prm.layer_depth)));
+        lo[d]   = -prm.layer_width / 2.;
+        hi[d]   = prm.layer_width / 2.;
       }
+      lo[dim - 1] = -prm.layer_depth;
+      hi[dim - 1] = 0.;
+      GridGenerator::subdivided_hyper_rectangle(tria, reps, lo, hi, true);
+      // colorize: x- 0, x+ 1, y- 2, y+ 3, z- 4, z+ 5.
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+          {
+            const unsigned int id = cell->face(f)->boundary_id();
+            if (id == 2 * (dim - 1) + 1)
+              cell->face(f)->set_boundary_id(BoundaryId::outer);
+            else if (id == 2 * (dim - 1))
+              cell->face(f)->set_boundary_id(BoundaryId::bottom);
+            else
+              cell->face(f)->set_boundary_id(BoundaryId::side_first + id);
+          }
+      if (prm.lateral == SceneParameters::Lateral::periodic)
+      {
+        std::vector<GridTools::PeriodicFacePair<
+          typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+          pairs;
+        for (unsigned int d = 0; d + 1 < dim; ++d)
+          GridTools::collect_periodic_faces(tria,
+                                            BoundaryId::side_first + 2 * d,
+                                            BoundaryId::side_first + 2 * d + 1,
+                                            d,
+                                            pairs);
+        tria.add_periodicity(pairs);
+      }
+    }
   }
 
 
@@ -210,16 +209,15 @@ namespace sulcus
     tria.refine_global(prm.global_refinements);
     const double depth = prm.cortex_depth_factor * profile.thickness(0.);
     for (unsigned int r = 0; r < prm.cortex_refinements; ++r)
-      {
-        SurfaceDistance<dim> distance;
-        distance.reinit(tria, outer_surface_ids());
-        for (const auto &cell : tria.active_cell_iterators())
-          if (cell->is_locally_owned() &&
-              distance.distance(cell->center()) <
-                depth + cell->diameter())
-            cell->set_refine_flag();
-        tria.execute_coarsening_and_refinement();
-      }
+    {
+      SurfaceDistance<dim> distance;
+      distance.reinit(tria, outer_surface_ids());
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned()
+            && distance.distance(cell->center()) < depth + cell->diameter())
+          cell->set_refine_flag();
+      tria.execute_coarsening_and_refinement();
+    }
   }
 
 
@@ -250,10 +248,10 @@ namespace sulcus
         if (cell->is_locally_owned())
           for (const unsigned int v : cell->vertex_indices())
             if (cell->vertex(v).distance(target) < best)
-              {
-                best       = cell->vertex(v).distance(target);
-                best_point = cell->vertex(v);
-              }
+            {
+              best       = cell->vertex(v).distance(target);
+              best_point = cell->vertex(v);
+            }
       const MPI_Comm comm = dof_handler.get_communicator();
       const auto     all  = Utilities::MPI::all_gather(comm, best);
       unsigned int   root = 0;
@@ -277,11 +275,11 @@ namespace sulcus
           for (const unsigned int v : cell->vertex_indices())
             if (cell->vertex(v).distance(p) < tolerance)
               for (const unsigned int c : components)
-                {
-                  const auto dof = cell->vertex_dof_index(v, c);
-                  if (!constraints.is_constrained(dof))
-                    constraints.add_line(dof);
-                }
+              {
+                const auto dof = cell->vertex_dof_index(v, c);
+                if (!constraints.is_constrained(dof))
+                  constraints.add_line(dof);
+              }
     }
   } // namespace
 
@@ -294,39 +292,39 @@ namespace sulcus
     AffineConstraints<double> &constraints) const
   {
     if (prm.type == SceneParameters::Type::ellipsoid)
-      {
-        const double tol = 1e-10 * length_scale();
-        Point<dim>   b, c;
-        b[0] = 0.5 * prm.semi_axes[0];
-        c[1] = 0.5 * prm.semi_axes[1];
+    {
+      const double tol = 1e-10 * length_scale();
+      Point<dim>   b, c;
+      b[0] = 0.5 * prm.semi_axes[0];
+      c[1] = 0.5 * prm.semi_axes[1];
+      fix_vertex(dof_handler,
+                 nearest_vertex(dof_handler, Point<dim>()),
+                 dim == 2 ? std::vector<unsigned int>{0, 1}
+                          : std::vector<unsigned int>{0, 1, 2},
+                 tol,
+                 constraints);
+      fix_vertex(dof_handler,
+                 nearest_vertex(dof_handler, b),
+                 dim == 2 ? std::vector<unsigned int>{1}
+                          : std::vector<unsigned int>{1, 2},
+                 tol,
+                 constraints);
+      if (dim == 3)
         fix_vertex(dof_handler,
-                   nearest_vertex(dof_handler, Point<dim>()),
-                   dim == 2 ? std::vector<unsigned int>{0, 1} :
-                              std::vector<unsigned int>{0, 1, 2},
+                   nearest_vertex(dof_handler, c),
+                   {dim - 1},
                    tol,
                    constraints);
-        fix_vertex(dof_handler,
-                   nearest_vertex(dof_handler, b),
-                   dim == 2 ? std::vector<unsigned int>{1} :
-                              std::vector<unsigned int>{1, 2},
-                   tol,
-                   constraints);
-        if (dim == 3)
-          fix_vertex(dof_handler,
-                     nearest_vertex(dof_handler, c),
-                     {dim - 1},
-                     tol,
-                     constraints);
-        return;
-      }
+      return;
+    }
 
     const FEValuesExtractors::Vector displacement(0);
     if (prm.lateral == SceneParameters::Lateral::periodic)
       for (unsigned int d = 0; d + 1 < dim; ++d)
         DoFTools::make_periodicity_constraints(dof_handler,
                                                BoundaryId::side_first + 2 * d,
-                                               BoundaryId::side_first + 2 * d +
-                                                 1,
+                                               BoundaryId::side_first + 2 * d
+                                                 + 1,
                                                d,
                                                constraints);
     VectorTools::interpolate_boundary_values(dof_handler,
@@ -335,18 +333,18 @@ namespace sulcus
                                              constraints);
     if (prm.lateral == SceneParameters::Lateral::sliding)
       for (unsigned int d = 0; d + 1 < dim; ++d)
-        {
-          const FEValuesExtractors::Scalar normal_component(d);
-          const ComponentMask              mask =
-            dof_handler.get_fe().component_mask(normal_component);
-          for (const unsigned int side : {0u, 1u})
-            VectorTools::interpolate_boundary_values(
-              dof_handler,
-              BoundaryId::side_first + 2 * d + side,
-              Functions::ZeroFunction<dim>(dim),
-              constraints,
-              mask);
-        }
+      {
+        const FEValuesExtractors::Scalar normal_component(d);
+        const ComponentMask              mask
+          = dof_handler.get_fe().component_mask(normal_component);
+        for (const unsigned int side : {0u, 1u})
+          VectorTools::interpolate_boundary_values(
+            dof_handler,
+            BoundaryId::side_first + 2 * d + side,
+            Functions::ZeroFunction<dim>(dim),
+            constraints,
+            mask);
+      }
   }
 
 

@@ -3,6 +3,7 @@
 
 #include <sulcus/geometry/surface_distance.h>
 
+#include <iterator>
 #include <limits>
 
 namespace sulcus
@@ -102,45 +103,45 @@ namespace sulcus
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              ids.count(cell->face(f)->boundary_id()) > 0)
+          if (cell->face(f)->at_boundary()
+              && ids.count(cell->face(f)->boundary_id()) > 0)
+          {
+            const auto                               face = cell->face(f);
+            std::vector<std::array<Point<dim>, dim>> pieces;
+            if constexpr (dim == 2)
+              pieces.push_back({{face->vertex(0), face->vertex(1)}});
+            else
             {
-              const auto face = cell->face(f);
-              std::vector<std::array<Point<dim>, dim>> pieces;
-              if constexpr (dim == 2)
-                pieces.push_back({{face->vertex(0), face->vertex(1)}});
-              else
-                {
-                  // deal.II's quad vertex order is lexicographic: 0 1 / 2 3.
-                  pieces.push_back(
-                    {{face->vertex(0), face->vertex(1), face->vertex(3)}});
-                  pieces.push_back(
-                    {{face->vertex(0), face->vertex(3), face->vertex(2)}});
-                }
-              const Point<dim> inside = cell->center();
-              for (auto &s : pieces)
-                {
-                  Point<dim> mid;
-                  for (const auto &v : s)
-                    mid += v / double(dim);
-                  if (simplex_normal(s) * (mid - inside) < 0.)
-                    std::swap(s[0], s[1]);
-                  for (const auto &v : s)
-                    for (unsigned int d = 0; d < dim; ++d)
-                      local.push_back(v[d]);
-                }
+              // deal.II's quad vertex order is lexicographic: 0 1 / 2 3.
+              pieces.push_back(
+                {{face->vertex(0), face->vertex(1), face->vertex(3)}});
+              pieces.push_back(
+                {{face->vertex(0), face->vertex(3), face->vertex(2)}});
             }
+            const Point<dim> inside = cell->center();
+            for (auto &s : pieces)
+            {
+              Point<dim> mid;
+              for (const auto &v : s)
+                mid += v / double(dim);
+              if (simplex_normal(s) * (mid - inside) < 0.)
+                std::swap(s[0], s[1]);
+              for (const auto &v : s)
+                for (unsigned int d = 0; d < dim; ++d)
+                  local.push_back(v[d]);
+            }
+          }
 
     std::vector<double> all = local;
-    if (const auto *ptria =
-          dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
-      {
-        const auto gathered =
-          Utilities::MPI::all_gather(ptria->get_communicator(), local);
-        all.clear();
-        for (const auto &g : gathered)
-          all.insert(all.end(), g.begin(), g.end());
-      }
+    if (const auto *ptria
+        = dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
+    {
+      const auto gathered
+        = Utilities::MPI::all_gather(ptria->get_communicator(), local);
+      all.clear();
+      for (const auto &g : gathered)
+        all.insert(all.end(), g.begin(), g.end());
+    }
 
     const unsigned int per_simplex = dim * dim;
     faces.resize(all.size() / per_simplex);
@@ -148,21 +149,20 @@ namespace sulcus
     std::vector<Value> boxes;
     boxes.reserve(faces.size());
     for (unsigned int i = 0; i < faces.size(); ++i)
-      {
-        Point<dim> lo = faces[i][0], hi = faces[i][0];
-        for (unsigned int v = 0; v < dim; ++v)
-          for (unsigned int d = 0; d < dim; ++d)
-            faces[i][v][d] = all[i * per_simplex + v * dim + d];
-        outward_normals[i] = simplex_normal(faces[i]);
-        lo = hi = faces[i][0];
-        for (unsigned int v = 1; v < dim; ++v)
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              lo[d] = std::min(lo[d], faces[i][v][d]);
-              hi[d] = std::max(hi[d], faces[i][v][d]);
-            }
-        boxes.emplace_back(Box(to_boost(lo), to_boost(hi)), i);
-      }
+    {
+      for (unsigned int v = 0; v < dim; ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+          faces[i][v][d] = all[i * per_simplex + v * dim + d];
+      outward_normals[i] = simplex_normal(faces[i]);
+      Point<dim> lo = faces[i][0], hi = faces[i][0];
+      for (unsigned int v = 1; v < dim; ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo[d] = std::min(lo[d], faces[i][v][d]);
+          hi[d] = std::max(hi[d], faces[i][v][d]);
+        }
+      boxes.emplace_back(Box(to_boost(lo), to_boost(hi)), i);
+    }
     // Packing constructor: a balanced tree in O(n log n).
     tree = decltype(tree)(boxes.begin(), boxes.end());
   }
@@ -176,34 +176,43 @@ namespace sulcus
   {
     const BoostPoint q = to_boost(p);
 
-    double       best   = std::numeric_limits<double>::max();
-    unsigned int best_i = 0;
-    Point<dim>   best_point;
-    for (auto it = tree.qbegin(bgi::nearest(q, tree.size()));
-         it != tree.qend();
-         ++it)
+    // Ask the tree for the k nearest boxes; the nearest face is among them
+    // once the k-th box is farther than the best exact distance found.
+    // (A single query for all boxes would sort the whole tree per point.)
+    double             best   = std::numeric_limits<double>::max();
+    unsigned int       best_i = 0;
+    Point<dim>         best_point;
+    std::vector<Value> candidates;
+    for (std::size_t k = 8;; k *= 4)
+    {
+      candidates.clear();
+      tree.query(bgi::nearest(q, static_cast<unsigned int>(k)),
+                 std::back_inserter(candidates));
+      double farthest_box = 0.;
+      for (const auto &c : candidates)
       {
-        if (bg::distance(q, it->first) > best)
-          break;
-        const Point<dim> c = closest_on_simplex(p, faces[it->second]);
-        const double     d = p.distance(c);
+        farthest_box       = std::max(farthest_box, bg::distance(q, c.first));
+        const Point<dim> x = closest_on_simplex(p, faces[c.second]);
+        const double     d = p.distance(x);
         if (d < best)
-          {
-            best       = d;
-            best_i     = it->second;
-            best_point = c;
-          }
+        {
+          best       = d;
+          best_i     = c.second;
+          best_point = x;
+        }
       }
+      if (candidates.size() < k || best <= farthest_box)
+        break;
+    }
     if (direction != nullptr)
-      {
-        const double scale = faces.empty() ?
-                               1. :
-                               faces[best_i][0].distance(faces[best_i][1]);
-        if (best > 1e-12 * scale)
-          *direction = (best_point - p) / best;
-        else
-          *direction = outward_normals[best_i];
-      }
+    {
+      const double scale
+        = faces.empty() ? 1. : faces[best_i][0].distance(faces[best_i][1]);
+      if (best > 1e-12 * scale)
+        *direction = (best_point - p) / best;
+      else
+        *direction = outward_normals[best_i];
+    }
     return best;
   }
 

@@ -3,10 +3,10 @@
 #include <sulcus/output/deformed_surface.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/intersections.h>
-#include <CGAL/Polyhedron_3.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -29,8 +29,8 @@ namespace sulcus
     bool
     on_segment(const Point<2> &a, const Point<2> &b, const Point<2> &p)
     {
-      return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
-             std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
+      return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0])
+             && std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
     }
 
     /** Do the closed segments [a, b] and [c, d] meet? */
@@ -42,13 +42,13 @@ namespace sulcus
     {
       const double o1 = orient(a, b, c), o2 = orient(a, b, d);
       const double o3 = orient(c, d, a), o4 = orient(c, d, b);
-      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) &&
-          ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0))
+          && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
         return true;
-      return (o1 == 0 && on_segment(a, b, c)) ||
-             (o2 == 0 && on_segment(a, b, d)) ||
-             (o3 == 0 && on_segment(c, d, a)) ||
-             (o4 == 0 && on_segment(c, d, b));
+      return (o1 == 0 && on_segment(a, b, c))
+             || (o2 == 0 && on_segment(a, b, d))
+             || (o3 == 0 && on_segment(c, d, a))
+             || (o4 == 0 && on_segment(c, d, b));
     }
 
     /** The two triangles (as index triples) of a deal.II quad face. */
@@ -63,25 +63,26 @@ namespace sulcus
     {
       // Andrew's monotone chain.
       std::vector<Point<2>> p = points;
-      std::sort(p.begin(), p.end(), [](const Point<2> &a, const Point<2> &b) {
-        return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
-      });
+      std::sort(p.begin(),
+                p.end(),
+                [](const Point<2> &a, const Point<2> &b)
+                { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
       if (p.size() < 3)
         return 0.;
       std::vector<Point<2>> h(2 * p.size());
       std::size_t           k = 0;
       for (std::size_t i = 0; i < p.size(); ++i)
-        {
-          while (k >= 2 && orient(h[k - 2], h[k - 1], p[i]) <= 0)
-            --k;
-          h[k++] = p[i];
-        }
+      {
+        while (k >= 2 && orient(h[k - 2], h[k - 1], p[i]) <= 0)
+          --k;
+        h[k++] = p[i];
+      }
       for (std::size_t i = p.size() - 1, lower = k + 1; i > 0; --i)
-        {
-          while (k >= lower && orient(h[k - 2], h[k - 1], p[i - 1]) <= 0)
-            --k;
-          h[k++] = p[i - 1];
-        }
+      {
+        while (k >= lower && orient(h[k - 2], h[k - 1], p[i - 1]) <= 0)
+          --k;
+        h[k++] = p[i - 1];
+      }
       double perimeter = 0.;
       for (std::size_t i = 0; i + 1 < k; ++i)
         perimeter += h[i].distance(h[i + 1]);
@@ -99,17 +100,18 @@ namespace sulcus
       CGAL::convex_hull_3(p.begin(), p.end(), hull);
       double area = 0.;
       for (auto f = hull.facets_begin(); f != hull.facets_end(); ++f)
-        {
-          auto h = f->facet_begin();
-          const auto &a = h->vertex()->point();
-          ++h;
-          // Fan triangulation of each (convex, planar) hull facet.
-          for (; std::next(h) != f->facet_begin(); ++h)
-            area += std::sqrt(CGAL::to_double(
-              Kernel::Triangle_3(a, h->vertex()->point(),
-                                 std::next(h)->vertex()->point())
-                .squared_area()));
-        }
+      {
+        auto        h = f->facet_begin();
+        const auto &a = h->vertex()->point();
+        ++h;
+        // Fan triangulation of each (convex, planar) hull facet.
+        for (; std::next(h) != f->facet_begin(); ++h)
+          area += std::sqrt(
+            CGAL::to_double(Kernel::Triangle_3(a,
+                                               h->vertex()->point(),
+                                               std::next(h)->vertex()->point())
+                              .squared_area()));
+      }
       return area;
     }
   } // namespace
@@ -122,80 +124,81 @@ namespace sulcus
                                const TrilinosWrappers::MPI::Vector &ghosted_u,
                                const std::set<types::boundary_id>  &ids)
   {
-    constexpr unsigned int nv = (dim == 2 ? 2 : 4);
+    constexpr unsigned int               nv = (dim == 2 ? 2 : 4);
     std::vector<types::global_dof_index> keys;
     std::vector<double>                  coords;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              ids.count(cell->face(f)->boundary_id()) > 0)
+          if (cell->face(f)->at_boundary()
+              && ids.count(cell->face(f)->boundary_id()) > 0)
+          {
+            const auto                              face = cell->face(f);
+            std::array<Point<dim>, nv>              x;
+            std::array<types::global_dof_index, nv> k;
+            for (unsigned int v = 0; v < nv; ++v)
             {
-              const auto face = cell->face(f);
-              std::array<Point<dim>, nv>              x;
-              std::array<types::global_dof_index, nv> k;
-              for (unsigned int v = 0; v < nv; ++v)
-                {
-                  x[v] = face->vertex(v);
-                  for (unsigned int c = 0; c < dim; ++c)
-                    x[v][c] += ghosted_u(face->vertex_dof_index(v, c));
-                  k[v] = face->vertex_dof_index(v, 0);
-                }
-              // Orient outwards (reference configuration).
-              const Tensor<1, dim> out = face->center() - cell->center();
-              bool                 flip;
-              if constexpr (dim == 2)
-                {
-                  const Tensor<1, 2> t = face->vertex(1) - face->vertex(0);
-                  flip = (t[1] * out[0] - t[0] * out[1]) < 0.;
-                }
-              else
-                flip = cross_product_3d(face->vertex(1) - face->vertex(0),
-                                        face->vertex(3) - face->vertex(0)) *
-                         out <
-                       0.;
-              if (flip)
-                {
-                  std::swap(x[0], x[1]);
-                  std::swap(k[0], k[1]);
-                  if (dim == 3)
-                    {
-                      std::swap(x[2], x[3]);
-                      std::swap(k[2], k[3]);
-                    }
-                }
-              for (unsigned int v = 0; v < nv; ++v)
-                {
-                  keys.push_back(k[v]);
-                  for (unsigned int c = 0; c < dim; ++c)
-                    coords.push_back(x[v][c]);
-                }
+              x[v] = face->vertex(v);
+              for (unsigned int c = 0; c < dim; ++c)
+                x[v][c] += ghosted_u(face->vertex_dof_index(v, c));
+              k[v] = face->vertex_dof_index(v, 0);
             }
+            // Orient outwards (reference configuration).
+            const Tensor<1, dim> out = face->center() - cell->center();
+            bool                 flip;
+            if constexpr (dim == 2)
+            {
+              const Tensor<1, 2> t = face->vertex(1) - face->vertex(0);
+              flip                 = (t[1] * out[0] - t[0] * out[1]) < 0.;
+            }
+            else
+              flip = cross_product_3d(face->vertex(1) - face->vertex(0),
+                                      face->vertex(3) - face->vertex(0))
+                       * out
+                     < 0.;
+            if (flip)
+            {
+              std::swap(x[0], x[1]);
+              std::swap(k[0], k[1]);
+              if (dim == 3)
+              {
+                std::swap(x[2], x[3]);
+                std::swap(k[2], k[3]);
+              }
+            }
+            for (unsigned int v = 0; v < nv; ++v)
+            {
+              keys.push_back(k[v]);
+              for (unsigned int c = 0; c < dim; ++c)
+                coords.push_back(x[v][c]);
+            }
+          }
 
-    const auto gathered = Utilities::MPI::gather(
-      dof_handler.get_communicator(), std::make_pair(keys, coords), 0);
+    const auto gathered = Utilities::MPI::gather(dof_handler.get_communicator(),
+                                                 std::make_pair(keys, coords),
+                                                 0);
     points.clear();
     faces.clear();
     std::map<types::global_dof_index, unsigned int> index;
     for (const auto &[rank_keys, rank_coords] : gathered)
       for (std::size_t i = 0; i < rank_keys.size(); i += nv)
+      {
+        std::array<unsigned int, nv> face;
+        for (unsigned int v = 0; v < nv; ++v)
         {
-          std::array<unsigned int, nv> face;
-          for (unsigned int v = 0; v < nv; ++v)
-            {
-              const auto [it, inserted] =
-                index.emplace(rank_keys[i + v], points.size());
-              if (inserted)
-                {
-                  Point<dim> p;
-                  for (unsigned int c = 0; c < dim; ++c)
-                    p[c] = rank_coords[(i + v) * dim + c];
-                  points.push_back(p);
-                }
-              face[v] = it->second;
-            }
-          faces.push_back(face);
+          const auto [it, inserted]
+            = index.emplace(rank_keys[i + v], points.size());
+          if (inserted)
+          {
+            Point<dim> p;
+            for (unsigned int c = 0; c < dim; ++c)
+              p[c] = rank_coords[(i + v) * dim + c];
+            points.push_back(p);
+          }
+          face[v] = it->second;
         }
+        faces.push_back(face);
+      }
   }
 
 
@@ -210,9 +213,10 @@ namespace sulcus
         sum += points[f[0]].distance(points[f[1]]);
       else
         for (const auto &t : split(f))
-          sum += 0.5 * cross_product_3d(points[t[1]] - points[t[0]],
-                                        points[t[2]] - points[t[0]])
-                         .norm();
+          sum += 0.5
+                 * cross_product_3d(points[t[1]] - points[t[0]],
+                                    points[t[2]] - points[t[0]])
+                     .norm();
     return sum;
   }
 
@@ -233,72 +237,70 @@ namespace sulcus
   {
     unsigned int count = 0;
     if constexpr (dim == 2)
-      {
-        // Sweep over x: sort by the left end, compare with the segments
-        // that start before this one ends.
-        std::vector<unsigned int> order(faces.size());
-        for (unsigned int i = 0; i < order.size(); ++i)
-          order[i] = i;
-        const auto lo = [&](unsigned int i) {
-          return std::min(points[faces[i][0]][0], points[faces[i][1]][0]);
-        };
-        const auto hi = [&](unsigned int i) {
-          return std::max(points[faces[i][0]][0], points[faces[i][1]][0]);
-        };
-        std::sort(order.begin(), order.end(), [&](unsigned int a, unsigned b) {
-          return lo(a) < lo(b);
-        });
-        for (unsigned int a = 0; a < order.size(); ++a)
-          for (unsigned int b = a + 1;
-               b < order.size() && lo(order[b]) <= hi(order[a]);
-               ++b)
-            {
-              const auto &s = faces[order[a]], &r = faces[order[b]];
-              if (s[0] == r[0] || s[0] == r[1] || s[1] == r[0] ||
-                  s[1] == r[1])
-                continue;
-              if (segments_meet(points[s[0]],
-                                points[s[1]],
-                                points[r[0]],
-                                points[r[1]]))
-                ++count;
-            }
-      }
+    {
+      // Sweep over x: sort by the left end, compare with the segments
+      // that start before this one ends.
+      std::vector<unsigned int> order(faces.size());
+      for (unsigned int i = 0; i < order.size(); ++i)
+        order[i] = i;
+      const auto lo = [&](unsigned int i)
+      { return std::min(points[faces[i][0]][0], points[faces[i][1]][0]); };
+      const auto hi = [&](unsigned int i)
+      { return std::max(points[faces[i][0]][0], points[faces[i][1]][0]); };
+      std::sort(order.begin(),
+                order.end(),
+                [&](unsigned int a, unsigned b) { return lo(a) < lo(b); });
+      for (unsigned int a = 0; a < order.size(); ++a)
+        for (unsigned int b = a + 1;
+             b < order.size() && lo(order[b]) <= hi(order[a]);
+             ++b)
+        {
+          const auto &s = faces[order[a]], &r = faces[order[b]];
+          if (s[0] == r[0] || s[0] == r[1] || s[1] == r[0] || s[1] == r[1])
+            continue;
+          if (segments_meet(
+                points[s[0]], points[s[1]], points[r[0]], points[r[1]]))
+            ++count;
+        }
+    }
     else
+    {
+      using Box = CGAL::Box_intersection_d::Box_with_handle_d<
+        double,
+        3,
+        std::size_t,
+        CGAL::Box_intersection_d::ID_EXPLICIT>;
+      std::vector<std::array<unsigned int, 3>> tris;
+      for (const auto &f : faces)
+        for (const auto &t : split(f))
+          tris.push_back(t);
+      std::vector<Kernel::Triangle_3> tri3;
+      std::vector<Box>                boxes;
+      for (std::size_t i = 0; i < tris.size(); ++i)
       {
-        using Box = CGAL::Box_intersection_d::Box_with_handle_d<
-          double,
-          3,
-          std::size_t,
-          CGAL::Box_intersection_d::ID_EXPLICIT>;
-        std::vector<std::array<unsigned int, 3>> tris;
-        for (const auto &f : faces)
-          for (const auto &t : split(f))
-            tris.push_back(t);
-        std::vector<Kernel::Triangle_3> tri3;
-        std::vector<Box>                boxes;
-        for (std::size_t i = 0; i < tris.size(); ++i)
-          {
-            const auto P = [&](unsigned int v) {
-              const auto &p = points[tris[i][v]];
-              return Kernel::Point_3(p[0], p[dim - 2], p[dim - 1]);
-            };
-            tri3.emplace_back(P(0), P(1), P(2));
-            boxes.emplace_back(tri3.back().bbox(), i);
-          }
-        CGAL::box_self_intersection_d(
-          boxes.begin(),
-          boxes.end(),
-          [&](const Box &a, const Box &b) {
-            const auto &s = tris[a.handle()], &r = tris[b.handle()];
-            for (const auto i : s)
-              for (const auto j : r)
-                if (i == j)
-                  return;
-            if (CGAL::do_intersect(tri3[a.handle()], tri3[b.handle()]))
-              ++count;
-          });
+        const auto P = [&](unsigned int v)
+        {
+          const auto &p = points[tris[i][v]];
+          return Kernel::Point_3(p[0], p[dim - 2], p[dim - 1]);
+        };
+        tri3.emplace_back(P(0), P(1), P(2));
+        boxes.emplace_back(tri3.back().bbox(), i);
       }
+      CGAL::box_self_intersection_d(boxes.begin(),
+                                    boxes.end(),
+                                    [&](const Box &a, const Box &b)
+                                    {
+                                      const auto &s = tris[a.handle()],
+                                                 &r = tris[b.handle()];
+                                      for (const auto i : s)
+                                        for (const auto j : r)
+                                          if (i == j)
+                                            return;
+                                      if (CGAL::do_intersect(tri3[a.handle()],
+                                                             tri3[b.handle()]))
+                                        ++count;
+                                    });
+    }
     return count;
   }
 
@@ -311,46 +313,46 @@ namespace sulcus
     std::ofstream out(filename);
     out.precision(10);
     if constexpr (dim == 2)
-      {
-        out << "<?xml version=\"1.0\"?>\n"
-            << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-               "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-            << "<Piece NumberOfPoints=\"" << points.size()
-            << "\" NumberOfCells=\"" << faces.size() << "\">\n"
-            << "<Points>\n<DataArray type=\"Float64\" "
-               "NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const auto &p : points)
-          out << p[0] << ' ' << p[1] << " 0\n";
-        out << "</DataArray>\n</Points>\n<Cells>\n"
-            << "<DataArray type=\"Int64\" Name=\"connectivity\" "
-               "format=\"ascii\">\n";
-        for (const auto &f : faces)
-          out << f[0] << ' ' << f[1] << '\n';
-        out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < faces.size(); ++i)
-          out << 2 * (i + 1) << '\n';
-        out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < faces.size(); ++i)
-          out << "3\n";
-        out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
-               "</VTKFile>\n";
-      }
+    {
+      out << "<?xml version=\"1.0\"?>\n"
+          << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+          << "<Piece NumberOfPoints=\"" << points.size()
+          << "\" NumberOfCells=\"" << faces.size() << "\">\n"
+          << "<Points>\n<DataArray type=\"Float64\" "
+             "NumberOfComponents=\"3\" format=\"ascii\">\n";
+      for (const auto &p : points)
+        out << p[0] << ' ' << p[1] << " 0\n";
+      out << "</DataArray>\n</Points>\n<Cells>\n"
+          << "<DataArray type=\"Int64\" Name=\"connectivity\" "
+             "format=\"ascii\">\n";
+      for (const auto &f : faces)
+        out << f[0] << ' ' << f[1] << '\n';
+      out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+             "format=\"ascii\">\n";
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        out << 2 * (i + 1) << '\n';
+      out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+             "format=\"ascii\">\n";
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        out << "3\n";
+      out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
+             "</VTKFile>\n";
+    }
     else
-      {
-        out << "ply\nformat ascii 1.0\ncomment sulcus deformed outer "
-               "surface\nelement vertex "
-            << points.size()
-            << "\nproperty double x\nproperty double y\nproperty double z\n"
-            << "element face " << 2 * faces.size()
-            << "\nproperty list uchar int vertex_indices\nend_header\n";
-        for (const auto &p : points)
-          out << p[0] << ' ' << p[1] << ' ' << p[dim - 1] << '\n';
-        for (const auto &f : faces)
-          for (const auto &t : split(f))
-            out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-      }
+    {
+      out << "ply\nformat ascii 1.0\ncomment sulcus deformed outer "
+             "surface\nelement vertex "
+          << points.size()
+          << "\nproperty double x\nproperty double y\nproperty double z\n"
+          << "element face " << 2 * faces.size()
+          << "\nproperty list uchar int vertex_indices\nend_header\n";
+      for (const auto &p : points)
+        out << p[0] << ' ' << p[1] << ' ' << p[dim - 1] << '\n';
+      for (const auto &f : faces)
+        for (const auto &t : split(f))
+          out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    }
   }
 
 

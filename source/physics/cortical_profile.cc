@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace sulcus
 {
@@ -69,15 +70,17 @@ namespace sulcus
     if (!(sharpness > 0.))
       throw InputError("Cortex/Profile sharpness", "β must be positive");
     for (unsigned int i = 0; i <= 100; ++i)
+    {
+      const double t = i / 100.;
+      const double v = h(t);
+      if (!(v > 0.) || !std::isfinite(v))
       {
-        const double t = i / 100.;
-        const double v = h(t);
-        if (!(v > 0.) || !std::isfinite(v))
-          throw InputError("Cortex/Thickness",
-                           "the thickness must be positive for t in [0, 1], "
-                           "but h(" +
-                             std::to_string(t) + ") = " + std::to_string(v));
+        std::ostringstream s;
+        s << "the thickness must be positive for t in [0, 1], but h(" << t
+          << ") = " << v;
+        throw InputError("Cortex/Thickness", s.str());
       }
+    }
   }
 
 

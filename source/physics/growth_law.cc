@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 namespace sulcus
 {
@@ -93,8 +94,8 @@ namespace sulcus
   GrowthLaw<dim>::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Growth");
-    schedule = prm.get("Schedule") == "ratio" ? Schedule::ratio :
-                                                 Schedule::rate;
+    schedule
+      = prm.get("Schedule") == "ratio" ? Schedule::ratio : Schedule::rate;
     isotropic = prm.get("Direction") == "isotropic";
     gray_ratio.initialize(prm.get("Gray matter growth ratio"),
                           "Growth/Gray matter growth ratio");
@@ -109,16 +110,18 @@ namespace sulcus
 
     if (schedule == Schedule::ratio)
       for (unsigned int i = 0; i <= 100; ++i)
-        {
-          const double t = i / 100.;
-          for (const auto *e : {&gray_ratio, &white_ratio})
-            if (!((*e)(t) > 0.) || !std::isfinite((*e)(t)))
-              throw InputError(e->path(),
-                               "the growth ratio must be positive for t in "
-                               "[0, 1], but it is " +
-                                 std::to_string((*e)(t)) + " at t = " +
-                                 std::to_string(t));
-        }
+      {
+        const double t = i / 100.;
+        for (const auto *e : {&gray_ratio, &white_ratio})
+          if (!((*e)(t) > 0.) || !std::isfinite((*e)(t)))
+          {
+            std::ostringstream s;
+            s << "the growth ratio must be positive for t in [0, 1], but "
+                 "it is "
+              << (*e)(t) << " at t = " << t;
+            throw InputError(e->path(), s.str());
+          }
+      }
 
     prm.enter_subsection("Perturbation");
     amplitude                = prm.get_double("Amplitude");
@@ -138,26 +141,26 @@ namespace sulcus
     wave_vectors.resize(modes);
     phases.resize(modes);
     for (unsigned int m = 0; m < modes; ++m)
+    {
+      Tensor<1, dim> n;
+      if (dim == 2)
       {
-        Tensor<1, dim> n;
-        if (dim == 2)
-          {
-            const double a = 2. * M_PI * uniform();
-            n[0]           = std::cos(a);
-            n[1]           = std::sin(a);
-          }
-        else
-          {
-            const double z = 2. * uniform() - 1.;
-            const double a = 2. * M_PI * uniform();
-            const double r = std::sqrt(1. - z * z);
-            n[0]           = r * std::cos(a);
-            n[1]           = r * std::sin(a);
-            n[dim - 1]     = z;
-          }
-        wave_vectors[m] = (kmin + (kmax - kmin) * uniform()) * n;
-        phases[m]       = 2. * M_PI * uniform();
+        const double a = 2. * M_PI * uniform();
+        n[0]           = std::cos(a);
+        n[1]           = std::sin(a);
       }
+      else
+      {
+        const double z = 2. * uniform() - 1.;
+        const double a = 2. * M_PI * uniform();
+        const double r = std::sqrt(1. - z * z);
+        n[0]           = r * std::cos(a);
+        n[1]           = r * std::sin(a);
+        n[dim - 1]     = z;
+      }
+      wave_vectors[m] = (kmin + (kmax - kmin) * uniform()) * n;
+      phases[m]       = 2. * M_PI * uniform();
+    }
   }
 
 
@@ -174,18 +177,18 @@ namespace sulcus
     tau_weights.clear();
     tau_thickness.clear();
     if (schedule == Schedule::rate && t > 0.)
-      {
-        const unsigned int n =
-          std::max(1u, static_cast<unsigned int>(std::ceil(t * tau_intervals)));
-        const QGauss<1> gauss(4);
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int q = 0; q < gauss.size(); ++q)
-            {
-              const double tau = t * (i + gauss.point(q)[0]) / n;
-              tau_weights.push_back(t * gauss.weight(q) / n);
-              tau_thickness.push_back(p.thickness(tau));
-            }
-      }
+    {
+      const unsigned int n
+        = std::max(1u, static_cast<unsigned int>(std::ceil(t * tau_intervals)));
+      const QGauss<1> gauss(4);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int q = 0; q < gauss.size(); ++q)
+        {
+          const double tau = t * (i + gauss.point(q)[0]) / n;
+          tau_weights.push_back(t * gauss.weight(q) / n);
+          tau_thickness.push_back(p.thickness(tau));
+        }
+    }
   }
 
 
@@ -196,20 +199,20 @@ namespace sulcus
   {
     double s = 1.;
     if (schedule == Schedule::ratio)
-      {
-        const double sigma = profile->cortex_weight(p.distance, h_now);
-        const double g =
-          white_ratio_now + p.mask * sigma * (gray_ratio_now - white_ratio_now);
-        s = std::sqrt(g);
-      }
+    {
+      const double sigma = profile->cortex_weight(p.distance, h_now);
+      const double g
+        = white_ratio_now + p.mask * sigma * (gray_ratio_now - white_ratio_now);
+      s = std::sqrt(g);
+    }
     else
-      {
-        double integral = alpha_white * t_now;
-        for (unsigned int i = 0; i < tau_weights.size(); ++i)
-          integral += tau_weights[i] * p.mask * (alpha_gray - alpha_white) *
-                      profile->cortex_weight(p.distance, tau_thickness[i]);
-        s = std::exp(integral);
-      }
+    {
+      double integral = alpha_white * t_now;
+      for (unsigned int i = 0; i < tau_weights.size(); ++i)
+        integral += tau_weights[i] * p.mask * (alpha_gray - alpha_white)
+                    * profile->cortex_weight(p.distance, tau_thickness[i]);
+      s = std::exp(integral);
+    }
     return 1. + (s - 1.) * (1. + amplitude * p.noise);
   }
 
@@ -220,7 +223,7 @@ namespace sulcus
   GrowthLaw<dim>::growth_tensor(const GrowthPoint<dim> &p) const
   {
     GrowthTensor<dim> G;
-    G.stretch = stretch(p);
+    G.stretch   = stretch(p);
     G.normal    = p.normal;
     G.isotropic = isotropic;
     return G;

@@ -42,8 +42,9 @@ namespace sulcus
     const double       b    = kappa * J * (J - 1.);
 
     out.J_A    = J;
-    out.energy = detG * (0.5 * mu * (std::pow(J, -2. / 3.) * I1 - 3.) +
-                         0.5 * kappa * (J - 1.) * (J - 1.));
+    out.energy = detG
+                 * (0.5 * mu * (std::pow(J, -2. / 3.) * I1 - 3.)
+                    + 0.5 * kappa * (J - 1.) * (J - 1.));
 
     // ∂W/∂A = μ J^(-2/3) (A - I1/3 A⁻ᵀ) + K J (J - 1) A⁻ᵀ
     Tensor<2, 3> dW;
@@ -64,17 +65,18 @@ namespace sulcus
     Tensor<4, 3> DD;
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
-        {
-          const double Ti = A[i][j] - I1 / 3. * Ai[j][i];
-          for (unsigned int k = 0; k < 3; ++k)
-            for (unsigned int l = 0; l < 3; ++l)
-              DD[i][j][k][l] =
-                -2. / 3. * a * Ai[l][k] * Ti +
-                a * ((i == k && j == l ? 1. : 0.) -
-                     2. / 3. * A[k][l] * Ai[j][i] +
-                     I1 / 3. * Ai[j][k] * Ai[l][i]) +
-                c2 * Ai[l][k] * Ai[j][i] - b * Ai[j][k] * Ai[l][i];
-        }
+      {
+        const double Ti = A[i][j] - I1 / 3. * Ai[j][i];
+        for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int l = 0; l < 3; ++l)
+            DD[i][j][k][l] = -2. / 3. * a * Ai[l][k] * Ti
+                             + a
+                                 * ((i == k && j == l ? 1. : 0.)
+                                    - 2. / 3. * A[k][l] * Ai[j][i]
+                                    + I1 / 3. * Ai[j][k] * Ai[l][i])
+                             + c2 * Ai[l][k] * Ai[j][i]
+                             - b * Ai[j][k] * Ai[l][i];
+      }
 
     // Pull back with G⁻¹ on the second and fourth index. G⁻¹ is block
     // diagonal (in-plane / out-of-plane), so the in-plane block only needs
@@ -83,13 +85,13 @@ namespace sulcus
       for (unsigned int J_ = 0; J_ < dim; ++J_)
         for (unsigned int k = 0; k < dim; ++k)
           for (unsigned int L = 0; L < dim; ++L)
-            {
-              double sum = 0.;
-              for (unsigned int M = 0; M < dim; ++M)
-                for (unsigned int N = 0; N < dim; ++N)
-                  sum += DD[i][M][k][N] * Gi[J_][M] * Gi[L][N];
-              out.dP_dF[i][J_][k][L] = detG * sum;
-            }
+          {
+            double sum = 0.;
+            for (unsigned int M = 0; M < dim; ++M)
+              for (unsigned int N = 0; N < dim; ++N)
+                sum += DD[i][M][k][N] * Gi[J_][M] * Gi[L][N];
+            out.dP_dF[i][J_][k][L] = detG * sum;
+          }
     return true;
   }
 

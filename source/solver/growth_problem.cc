@@ -30,9 +30,8 @@ namespace sulcus
     {
       const long         s = std::lround(std::max(0., seconds));
       std::ostringstream o;
-      o << s / 3600 << ':' << std::setw(2) << std::setfill('0')
-        << (s / 60) % 60 << ':' << std::setw(2) << std::setfill('0')
-        << s % 60;
+      o << s / 3600 << ':' << std::setw(2) << std::setfill('0') << (s / 60) % 60
+        << ':' << std::setw(2) << std::setfill('0') << s % 60;
       return o.str();
     }
 
@@ -53,21 +52,22 @@ namespace sulcus
                                     ParameterHandler        &handler,
                                     const std::string       &output_directory,
                                     std::ostream            &screen)
-    : prm(parameters)
-    , output_dir(output_directory)
-    , comm(MPI_COMM_WORLD)
-    , screen(screen)
-    , pcout(screen, Utilities::MPI::this_mpi_process(comm) == 0)
-    , growth(parsed_growth_law<dim>(handler))
-    , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
-    , scene(prm.scene)
-    , triangulation(comm,
-                    Triangulation<dim>::limit_level_difference_at_vertices)
-    , fe(FE_Q<dim>(prm.degree), dim)
-    , mapping(prm.degree)
-    , quadrature(prm.degree + 1)
-    , dof_handler(triangulation)
-  {}
+      : prm(parameters)
+      , output_dir(output_directory)
+      , comm(MPI_COMM_WORLD)
+      , screen(screen)
+      , pcout(screen, Utilities::MPI::this_mpi_process(comm) == 0)
+      , growth(parsed_growth_law<dim>(handler))
+      , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+      , scene(prm.scene)
+      , triangulation(comm,
+                      Triangulation<dim>::limit_level_difference_at_vertices)
+      , fe(FE_Q<dim>(prm.degree), dim)
+      , mapping(prm.degree)
+      , quadrature(prm.degree + 1)
+      , dof_handler(triangulation)
+  {
+  }
 
 
 
@@ -85,8 +85,8 @@ namespace sulcus
   double
   GrowthProblem<dim>::wall_time() const
   {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                         start)
+    return std::chrono::duration<double>(std::chrono::steady_clock::now()
+                                         - start)
       .count();
   }
 
@@ -153,17 +153,17 @@ namespace sulcus
     FEValues<dim> fe_values(mapping, fe, quadrature, update_quadrature_points);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        for (unsigned int q = 0; q < nq; ++q)
         {
-          fe_values.reinit(cell);
-          for (unsigned int q = 0; q < nq; ++q)
-            {
-              const Point<dim> &X = fe_values.quadrature_point(q);
-              auto &gp = growth_points[cell->active_cell_index() * nq + q];
-              gp.distance = distance.distance(X, &gp.normal);
-              gp.mask     = growth.mask(X);
-              gp.noise    = growth.noise(X);
-            }
+          const Point<dim> &X = fe_values.quadrature_point(q);
+          auto &gp    = growth_points[cell->active_cell_index() * nq + q];
+          gp.distance = distance.distance(X, &gp.normal);
+          gp.mask     = growth.mask(X);
+          gp.noise    = growth.noise(X);
         }
+      }
   }
 
 
@@ -171,26 +171,25 @@ namespace sulcus
   template <int dim>
   typename GrowthProblem<dim>::Assembly
   GrowthProblem<dim>::assemble(const TrilinosWrappers::MPI::Vector &u,
-                               const bool with_matrix)
+                               const bool                           with_matrix)
   {
     TimerOutput::Scope scope(timer,
-                             with_matrix ? "assemble tangent" :
-                                           "assemble residual");
+                             with_matrix ? "assemble tangent"
+                                         : "assemble residual");
     ghosted = u;
     if (with_matrix)
       tangent = 0.;
     residual = 0.;
 
-    const double eta = prm.steps.viscosity > 0. && dt > 0. ?
-                         prm.steps.viscosity / dt :
-                         0.;
+    const double eta
+      = prm.steps.viscosity > 0. && dt > 0. ? prm.steps.viscosity / dt : 0.;
     UpdateFlags flags = update_gradients | update_JxW_values;
     if (eta > 0.)
       flags |= update_values;
-    FEValues<dim>      fe_values(mapping, fe, quadrature, flags);
-    const unsigned int n  = fe.n_dofs_per_cell();
-    const unsigned int nq = quadrature.size();
-    const double       h  = growth.current_thickness();
+    FEValues<dim>                    fe_values(mapping, fe, quadrature, flags);
+    const unsigned int               n  = fe.n_dofs_per_cell();
+    const unsigned int               nq = quadrature.size();
+    const double                     h  = growth.current_thickness();
     const FEValuesExtractors::Vector disp(0);
 
     FullMatrix<double>                   cell_matrix(n, n);
@@ -208,75 +207,75 @@ namespace sulcus
     Assembly result;
     result.min_J = std::numeric_limits<double>::max();
     for (const auto &cell : dof_handler.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned() || !result.valid)
+        continue;
+      fe_values.reinit(cell);
+      fe_values[disp].get_function_gradients(ghosted, grads);
+      if (eta > 0.)
       {
-        if (!cell->is_locally_owned() || !result.valid)
-          continue;
-        fe_values.reinit(cell);
-        fe_values[disp].get_function_gradients(ghosted, grads);
-        if (eta > 0.)
-          {
-            fe_values[disp].get_function_values(ghosted, values);
-            fe_values[disp].get_function_values(ghosted_old, old_values);
-          }
-        cell_matrix = 0.;
-        cell_rhs    = 0.;
-        for (unsigned int q = 0; q < nq && result.valid; ++q)
-          {
-            Tensor<2, dim> F = grads[q];
-            for (unsigned int d = 0; d < dim; ++d)
-              F[d][d] += 1.;
-            result.min_J = std::min(result.min_J, determinant(F));
-            const auto &gp = growth_points[cell->active_cell_index() * nq + q];
-            const double mu = prm.profile.shear_modulus(gp.distance, h);
-            if (!NeoHookeanGrowth<dim>::evaluate(F,
-                                                 growth.growth_tensor(gp),
-                                                 mu,
-                                                 prm.profile.bulk_ratio * mu,
-                                                 with_matrix,
-                                                 response))
-              {
-                result.valid = false;
-                break;
-              }
-            const double JxW = fe_values.JxW(q);
-            result.energy += response.energy * JxW;
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                grad_N[i] = fe_values.shape_grad_component(i, q, comp[i]);
-                if (eta > 0.)
-                  N[i] = fe_values.shape_value_component(i, q, comp[i]);
-              }
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const unsigned int ci = comp[i];
-                cell_rhs(i) += (response.P[ci] * grad_N[i]) * JxW;
-                if (eta > 0.)
-                  cell_rhs(i) +=
-                    eta * (values[q][ci] - old_values[q][ci]) * N[i] * JxW;
-                if (!with_matrix)
-                  continue;
-                // C[ci][J][cj][L] gN_i[J]: contract once per i.
-                Tensor<2, dim> row;
-                for (unsigned int J = 0; J < dim; ++J)
-                  row += grad_N[i][J] * response.dP_dF[ci][J];
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    double k = row[comp[j]] * grad_N[j];
-                    if (eta > 0. && comp[j] == ci)
-                      k += eta * N[i] * N[j];
-                    cell_matrix(i, j) += k * JxW;
-                  }
-              }
-          }
-        if (!result.valid)
-          break;
-        cell->get_dof_indices(dofs);
-        if (with_matrix)
-          constraints.distribute_local_to_global(
-            cell_matrix, cell_rhs, dofs, tangent, residual);
-        else
-          constraints.distribute_local_to_global(cell_rhs, dofs, residual);
+        fe_values[disp].get_function_values(ghosted, values);
+        fe_values[disp].get_function_values(ghosted_old, old_values);
       }
+      cell_matrix = 0.;
+      cell_rhs    = 0.;
+      for (unsigned int q = 0; q < nq && result.valid; ++q)
+      {
+        Tensor<2, dim> F = grads[q];
+        for (unsigned int d = 0; d < dim; ++d)
+          F[d][d] += 1.;
+        result.min_J    = std::min(result.min_J, determinant(F));
+        const auto  &gp = growth_points[cell->active_cell_index() * nq + q];
+        const double mu = prm.profile.shear_modulus(gp.distance, h);
+        if (!NeoHookeanGrowth<dim>::evaluate(F,
+                                             growth.growth_tensor(gp),
+                                             mu,
+                                             prm.profile.bulk_ratio * mu,
+                                             with_matrix,
+                                             response))
+        {
+          result.valid = false;
+          break;
+        }
+        const double JxW = fe_values.JxW(q);
+        result.energy += response.energy * JxW;
+        for (unsigned int i = 0; i < n; ++i)
+        {
+          grad_N[i] = fe_values.shape_grad_component(i, q, comp[i]);
+          if (eta > 0.)
+            N[i] = fe_values.shape_value_component(i, q, comp[i]);
+        }
+        for (unsigned int i = 0; i < n; ++i)
+        {
+          const unsigned int ci = comp[i];
+          cell_rhs(i) += (response.P[ci] * grad_N[i]) * JxW;
+          if (eta > 0.)
+            cell_rhs(i)
+              += eta * (values[q][ci] - old_values[q][ci]) * N[i] * JxW;
+          if (!with_matrix)
+            continue;
+          // C[ci][J][cj][L] gN_i[J]: contract once per i.
+          Tensor<2, dim> row;
+          for (unsigned int J = 0; J < dim; ++J)
+            row += grad_N[i][J] * response.dP_dF[ci][J];
+          for (unsigned int j = 0; j < n; ++j)
+          {
+            double k = row[comp[j]] * grad_N[j];
+            if (eta > 0. && comp[j] == ci)
+              k += eta * N[i] * N[j];
+            cell_matrix(i, j) += k * JxW;
+          }
+        }
+      }
+      if (!result.valid)
+        break;
+      cell->get_dof_indices(dofs);
+      if (with_matrix)
+        constraints.distribute_local_to_global(
+          cell_matrix, cell_rhs, dofs, tangent, residual);
+      else
+        constraints.distribute_local_to_global(cell_rhs, dofs, residual);
+    }
     if (with_matrix)
       tangent.compress(VectorOperation::add);
     residual.compress(VectorOperation::add);
@@ -285,8 +284,8 @@ namespace sulcus
     result.valid  = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
     result.energy = Utilities::MPI::sum(result.energy, comm);
     result.min_J  = Utilities::MPI::min(result.min_J, comm);
-    result.residual_norm =
-      result.valid ? residual.l2_norm() : std::numeric_limits<double>::max();
+    result.residual_norm
+      = result.valid ? residual.l2_norm() : std::numeric_limits<double>::max();
     if (!std::isfinite(result.residual_norm))
       result.valid = false;
     return result;
@@ -303,103 +302,101 @@ namespace sulcus
 
     Assembly a = assemble(solution, true);
     if (!a.valid)
+    {
+      // The extrapolated guess is inverted somewhere: start from the last
+      // state instead.
+      solution = old_solution;
+      a        = assemble(solution, true);
+      if (!a.valid)
       {
-        // The extrapolated guess is inverted somewhere: start from the last
-        // state instead.
-        solution = old_solution;
-        a        = assemble(solution, true);
-        if (!a.valid)
-          {
-            result.failure = "det F <= 0 at the start of the step";
-            return result;
-          }
+        result.failure = "det F <= 0 at the start of the step";
+        return result;
       }
-    const double scale = prm.newton.absolute_tolerance *
-                         prm.profile.mu_gray *
-                         std::pow(scene.length_scale(), dim - 1);
-    const double tolerance =
-      std::max(scale, prm.newton.relative_tolerance * a.residual_norm);
+    }
+    const double scale = prm.newton.absolute_tolerance * prm.profile.mu_gray
+                         * std::pow(scene.length_scale(), dim - 1);
+    const double tolerance
+      = std::max(scale, prm.newton.relative_tolerance * a.residual_norm);
     double previous_norm = a.residual_norm;
 
     TrilinosWrappers::MPI::Vector update(owned_dofs, comm);
     TrilinosWrappers::MPI::Vector trial(owned_dofs, comm);
     for (unsigned int it = 0;; ++it)
+    {
+      if (a.residual_norm <= tolerance)
       {
-        if (a.residual_norm <= tolerance)
-          {
-            result.converged  = true;
-            result.iterations = it;
-            last_energy       = a.energy;
-            last_min_J        = a.min_J;
-            return result;
-          }
-        if (it == prm.newton.max_iterations)
-          {
-            std::ostringstream s;
-            s << "Newton did not converge in " << it
-              << " iterations (|R| = " << a.residual_norm
-              << ", tolerance " << tolerance << ")";
-            result.failure = s.str();
-            return result;
-          }
-
-        // Eisenstat–Walker choice 2 for the inner tolerance.
-        double forcing = prm.linear.tolerance;
-        if (prm.linear.eisenstat_walker && it > 0)
-          forcing = std::min(
-            forcing,
-            std::max(0.9 * std::pow(a.residual_norm / previous_norm, 2),
-                     1e-10));
-        previous_norm = a.residual_norm;
-        try
-          {
-            TimerOutput::Scope scope(timer, "linear solve");
-            update = 0.;
-            const auto r =
-              linear_solver->solve(tangent, update, residual, forcing);
-            result.linear_iterations += r.iterations;
-          }
-        catch (const std::exception &e)
-          {
-            result.failure = "linear solver failed";
-            return result;
-          }
-        constraints.distribute(update);
-
-        // Backtracking line search on |R|: u ← u - α du.
-        double       alpha    = 1.;
-        bool         accepted = false;
-        const double norm0    = a.residual_norm;
-        for (unsigned int ls = 0; ls <= prm.newton.max_line_search; ++ls)
-          {
-            trial = solution;
-            trial.add(-alpha, update);
-            const Assembly b = assemble(trial, ls == 0);
-            if (b.valid && (!prm.newton.line_search ||
-                            b.residual_norm < (1. - 1e-4 * alpha) * norm0))
-              {
-                solution = trial;
-                a        = (ls == 0) ? b : assemble(solution, true);
-                accepted = true;
-                break;
-              }
-            if (!prm.newton.line_search && !b.valid)
-              break;
-            alpha *= 0.5;
-          }
-        if (prm.newton.verbose)
-          pcout << "    newton " << it << ": |R| = " << norm0 << " -> "
-                << (accepted ? a.residual_norm : -1.) << " (alpha " << alpha
-                << ", tol " << tolerance << ")" << std::endl;
-        if (!accepted)
-          {
-            result.failure =
-              "line search found no admissible decrease (det F <= 0 or |R| "
-              "growing)";
-            return result;
-          }
-        result.iterations = it + 1;
+        result.converged  = true;
+        result.iterations = it;
+        last_energy       = a.energy;
+        last_min_J        = a.min_J;
+        return result;
       }
+      if (it == prm.newton.max_iterations)
+      {
+        std::ostringstream s;
+        s << "Newton did not converge in " << it
+          << " iterations (|R| = " << a.residual_norm << ", tolerance "
+          << tolerance << ")";
+        result.failure = s.str();
+        return result;
+      }
+
+      // Eisenstat–Walker choice 2 for the inner tolerance.
+      double forcing = prm.linear.tolerance;
+      if (prm.linear.eisenstat_walker && it > 0)
+        forcing = std::min(
+          forcing,
+          std::max(0.9 * std::pow(a.residual_norm / previous_norm, 2), 1e-10));
+      previous_norm = a.residual_norm;
+      try
+      {
+        TimerOutput::Scope scope(timer, "linear solve");
+        update       = 0.;
+        const auto r = linear_solver->solve(tangent, update, residual, forcing);
+        result.linear_iterations += r.iterations;
+      }
+      catch (const std::exception &e)
+      {
+        result.failure = "linear solver failed";
+        return result;
+      }
+      constraints.distribute(update);
+
+      // Backtracking line search on |R|: u ← u - α du.
+      double       alpha    = 1.;
+      bool         accepted = false;
+      const double norm0    = a.residual_norm;
+      for (unsigned int ls = 0; ls <= prm.newton.max_line_search; ++ls)
+      {
+        trial = solution;
+        trial.add(-alpha, update);
+        const Assembly b = assemble(trial, ls == 0);
+        if (b.valid
+            && (!prm.newton.line_search
+                || b.residual_norm < (1. - 1e-4 * alpha) * norm0))
+        {
+          solution = trial;
+          a        = (ls == 0) ? b : assemble(solution, true);
+          accepted = true;
+          break;
+        }
+        if (!prm.newton.line_search && !b.valid)
+          break;
+        alpha *= 0.5;
+      }
+      if (prm.newton.verbose)
+        pcout << "    newton " << it << ": |R| = " << norm0 << " -> "
+              << (accepted ? a.residual_norm : -1.) << " (alpha " << alpha
+              << ", tol " << tolerance << ")" << std::endl;
+      if (!accepted)
+      {
+        result.failure
+          = "line search found no admissible decrease (det F <= 0 or |R| "
+            "growing)";
+        return result;
+      }
+      result.iterations = it + 1;
+    }
   }
 
 
@@ -413,11 +410,11 @@ namespace sulcus
     TimerOutput::Scope scope(timer, "statistics");
     ghosted = solution;
     // Deformed volume ∫ det F dV.
-    FEValues<dim> fe_values(mapping,
+    FEValues<dim>                    fe_values(mapping,
                             fe,
                             quadrature,
-                            update_values | update_gradients |
-                              update_JxW_values);
+                            update_values | update_gradients
+                              | update_JxW_values);
     const FEValuesExtractors::Vector disp(0);
     std::vector<Tensor<2, dim>>      grads(quadrature.size());
     std::vector<Tensor<1, dim>>      values(quadrature.size());
@@ -426,54 +423,57 @@ namespace sulcus
     double     volume = 0., dissipation = 0.;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        fe_values[disp].get_function_gradients(ghosted, grads);
+        if (viscous)
         {
-          fe_values.reinit(cell);
-          fe_values[disp].get_function_gradients(ghosted, grads);
-          if (viscous)
-            {
-              fe_values[disp].get_function_values(ghosted, values);
-              fe_values[disp].get_function_values(ghosted_old, old_values);
-            }
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              Tensor<2, dim> F = grads[q];
-              for (unsigned int d = 0; d < dim; ++d)
-                F[d][d] += 1.;
-              volume += determinant(F) * fe_values.JxW(q);
-              if (viscous)
-                dissipation += (values[q] - old_values[q]).norm_square() *
-                               fe_values.JxW(q);
-            }
+          fe_values[disp].get_function_values(ghosted, values);
+          fe_values[disp].get_function_values(ghosted_old, old_values);
         }
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          Tensor<2, dim> F = grads[q];
+          for (unsigned int d = 0; d < dim; ++d)
+            F[d][d] += 1.;
+          volume += determinant(F) * fe_values.JxW(q);
+          if (viscous)
+            dissipation
+              += (values[q] - old_values[q]).norm_square() * fe_values.JxW(q);
+        }
+      }
     volume = Utilities::MPI::sum(volume, comm);
     // Work of the viscous force (η/Δt) M (u - u_n) over the step.
     if (viscous)
-      dissipated_energy +=
-        prm.steps.viscosity / dt_older * Utilities::MPI::sum(dissipation, comm);
+      dissipated_energy += prm.steps.viscosity / dt_older
+                           * Utilities::MPI::sum(dissipation, comm);
 
     DeformedSurface<dim> surface;
     surface.gather(dof_handler, ghosted, scene.outer_surface_ids());
     double       measure = 0., gi = 0.;
     unsigned int contacts = 0;
     if (Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        measure  = surface.measure();
-        gi       = measure / surface.convex_hull_measure();
-        contacts = surface.count_self_intersections();
-      }
+    {
+      measure = surface.measure();
+      // An open surface (the top of a layer block) is traversed twice by
+      // the boundary of its convex hull, so its flat state has GI = 1
+      // only with the factor 2.
+      gi = (scene.is_free_body() ? 1. : 2.) * measure
+           / surface.convex_hull_measure();
+      contacts = surface.count_self_intersections();
+    }
     measure  = Utilities::MPI::broadcast(comm, measure, 0);
     gi       = Utilities::MPI::broadcast(comm, gi, 0);
     contacts = Utilities::MPI::broadcast(comm, contacts, 0);
     last_gi  = gi;
     if (contacts > 0 && first_contact_step < 0)
-      {
-        first_contact_step = step;
-        first_contact_t    = t;
-        pcout << "note: the outer surface touches itself first at t = " << t
-              << " (" << contacts
-              << " crossing face pairs; contact is not modelled)"
-              << std::endl;
-      }
+    {
+      first_contact_step = step;
+      first_contact_t    = t;
+      pcout << "note: the outer surface touches itself first at t = " << t
+            << " (" << contacts
+            << " crossing face pairs; contact is not modelled)" << std::endl;
+    }
 
     statistics.add_row({double(step),
                         0.,
@@ -502,106 +502,104 @@ namespace sulcus
   GrowthProblem<dim>::write_output(const double t, const bool final)
   {
     TimerOutput::Scope scope(timer, "output");
-    ghosted = solution;
+    ghosted                   = solution;
     const std::string counter = Utilities::int_to_string(output_counter, 5);
 
     if (prm.output.write_surface)
+    {
+      DeformedSurface<dim> surface;
+      surface.gather(dof_handler, ghosted, scene.outer_surface_ids());
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        DeformedSurface<dim> surface;
-        surface.gather(dof_handler, ghosted, scene.outer_surface_ids());
-        if (Utilities::MPI::this_mpi_process(comm) == 0)
+        const std::string ext = dim == 2 ? ".vtu" : ".ply";
+        surface.write(output_dir + "/surface-" + counter + ext);
+        if (final)
+        {
+          surface.write(output_dir + "/surface-final" + ext);
+          if (dim == 2 && prm.output.write_png)
           {
-            const std::string ext = dim == 2 ? ".vtu" : ".ply";
-            surface.write(output_dir + "/surface-" + counter + ext);
-            if (final)
-              {
-                surface.write(output_dir + "/surface-final" + ext);
-                if (dim == 2 && prm.output.write_png)
-                  {
-                    std::ostringstream title;
-                    title << "t = " << t << ",  GI = " << std::setprecision(4)
-                          << last_gi;
-                    if (!surface.write_png(output_dir + "/surface-final.png",
-                                           title.str()))
-                      pcout << "note: gnuplot not found, no PNG written"
-                            << std::endl;
-                  }
-              }
+            std::ostringstream title;
+            title << "t = " << t << ",  GI = " << std::setprecision(4)
+                  << last_gi;
+            if (!surface.write_png(output_dir + "/surface-final.png",
+                                   title.str()))
+              pcout << "note: gnuplot not found, no PNG written" << std::endl;
           }
+        }
       }
+    }
 
     if (prm.output.write_solution)
-      {
-        // Cell averages of the point quantities.
-        const unsigned int nq = quadrature.size();
-        const unsigned int nc = triangulation.n_active_cells();
-        Vector<float> J(nc), s(nc), mu(nc), d(nc), stress(nc), rank(nc),
-          level(nc);
-        FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
-        const FEValuesExtractors::Vector disp(0);
-        std::vector<Tensor<2, dim>>      grads(nq);
-        MaterialResponse<dim>            response;
-        growth.set_time(t, prm.profile);
-        const double h = growth.current_thickness();
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              const unsigned int c = cell->active_cell_index();
-              fe_values.reinit(cell);
-              fe_values[disp].get_function_gradients(ghosted, grads);
-              for (unsigned int q = 0; q < nq; ++q)
-                {
-                  Tensor<2, dim> F = grads[q];
-                  for (unsigned int k = 0; k < dim; ++k)
-                    F[k][k] += 1.;
-                  const auto  &gp = growth_points[c * nq + q];
-                  const double m  = prm.profile.shear_modulus(gp.distance, h);
-                  const auto   G  = growth.growth_tensor(gp);
-                  const double detF = determinant(F);
-                  J[c] += detF / nq;
-                  s[c] += G.stretch / nq;
-                  mu[c] += m / nq;
-                  d[c] += gp.distance / nq;
-                  if (NeoHookeanGrowth<dim>::evaluate(
-                        F, G, m, prm.profile.bulk_ratio * m, false, response))
-                    {
-                      // Norm of the deviatoric in-plane Cauchy stress.
-                      const Tensor<2, dim> sigma =
-                        response.P * transpose(F) / detF;
-                      const Tensor<2, dim> dev =
-                        sigma - trace(sigma) / dim * unit_symmetric_tensor<dim>();
-                      stress[c] += dev.norm() / nq;
-                    }
-                }
-              rank[c]  = Utilities::MPI::this_mpi_process(comm);
-              level[c] = cell->level();
-            }
-
-        DataOut<dim> data_out;
-        data_out.attach_dof_handler(dof_handler);
-        std::vector<DataComponentInterpretation::DataComponentInterpretation>
-          kind(dim, DataComponentInterpretation::component_is_part_of_vector);
-        data_out.add_data_vector(ghosted,
-                                 std::vector<std::string>(dim, "displacement"),
-                                 DataOut<dim>::type_dof_data,
-                                 kind);
-        data_out.add_data_vector(J, "J");
-        data_out.add_data_vector(s, "growth_stretch");
-        data_out.add_data_vector(mu, "mu");
-        data_out.add_data_vector(d, "distance");
-        data_out.add_data_vector(stress, "stress");
-        data_out.add_data_vector(rank, "rank");
-        data_out.add_data_vector(level, "level");
-        data_out.build_patches(mapping, prm.degree);
-        const std::string name = data_out.write_vtu_with_pvtu_record(
-          output_dir + "/", "solution", output_counter, comm, 5, 0);
-        pvd_records.emplace_back(t, name);
-        if (Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      // Cell averages of the point quantities.
+      const unsigned int nq = quadrature.size();
+      const unsigned int nc = triangulation.n_active_cells();
+      Vector<float>      J(nc), s(nc), mu(nc), d(nc), stress(nc), rank(nc),
+        level(nc);
+      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+      const FEValuesExtractors::Vector disp(0);
+      std::vector<Tensor<2, dim>>      grads(nq);
+      MaterialResponse<dim>            response;
+      growth.set_time(t, prm.profile);
+      const double h = growth.current_thickness();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          const unsigned int c = cell->active_cell_index();
+          fe_values.reinit(cell);
+          fe_values[disp].get_function_gradients(ghosted, grads);
+          for (unsigned int q = 0; q < nq; ++q)
           {
-            std::ofstream pvd(output_dir + "/solution.pvd");
-            DataOutBase::write_pvd_record(pvd, pvd_records);
+            Tensor<2, dim> F = grads[q];
+            for (unsigned int k = 0; k < dim; ++k)
+              F[k][k] += 1.;
+            const auto  &gp   = growth_points[c * nq + q];
+            const double m    = prm.profile.shear_modulus(gp.distance, h);
+            const auto   G    = growth.growth_tensor(gp);
+            const double detF = determinant(F);
+            J[c] += detF / nq;
+            s[c] += G.stretch / nq;
+            mu[c] += m / nq;
+            d[c] += gp.distance / nq;
+            if (NeoHookeanGrowth<dim>::evaluate(
+                  F, G, m, prm.profile.bulk_ratio * m, false, response))
+            {
+              // Norm of the deviatoric in-plane Cauchy stress.
+              const Tensor<2, dim> sigma = response.P * transpose(F) / detF;
+              const Tensor<2, dim> dev
+                = sigma - trace(sigma) / dim * unit_symmetric_tensor<dim>();
+              stress[c] += dev.norm() / nq;
+            }
           }
+          rank[c]  = Utilities::MPI::this_mpi_process(comm);
+          level[c] = cell->level();
+        }
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        kind(dim, DataComponentInterpretation::component_is_part_of_vector);
+      data_out.add_data_vector(ghosted,
+                               std::vector<std::string>(dim, "displacement"),
+                               DataOut<dim>::type_dof_data,
+                               kind);
+      data_out.add_data_vector(J, "J");
+      data_out.add_data_vector(s, "growth_stretch");
+      data_out.add_data_vector(mu, "mu");
+      data_out.add_data_vector(d, "distance");
+      data_out.add_data_vector(stress, "stress");
+      data_out.add_data_vector(rank, "rank");
+      data_out.add_data_vector(level, "level");
+      data_out.build_patches(mapping, prm.degree);
+      const std::string name = data_out.write_vtu_with_pvtu_record(
+        output_dir + "/", "solution", output_counter, comm, 5, 0);
+      pvd_records.emplace_back(t, name);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::ofstream pvd(output_dir + "/solution.pvd");
+        DataOutBase::write_pvd_record(pvd, pvd_records);
       }
+    }
     ++output_counter;
   }
 
@@ -614,13 +612,13 @@ namespace sulcus
     const double       elapsed = wall_time();
     const double       end     = prm.steps.end_time;
     std::ostringstream line;
-    line << "step " << step << "  t=" << std::fixed << std::setprecision(3)
-         << t << " (" << std::lround(100. * t / end) << "%)  cells "
+    line << "step " << step << "  t=" << std::fixed << std::setprecision(3) << t
+         << " (" << std::lround(100. * t / end) << "%)  cells "
          << triangulation.n_global_active_cells() << "  dofs "
-         << dof_handler.n_dofs() << "  newton " << last_newton
-         << "  lin " << last_linear << "  min J " << std::setprecision(2)
-         << last_min_J << "  GI " << last_gi << "  " << clock_string(elapsed)
-         << " eta " << clock_string(t > 0. ? elapsed * (end - t) / t : 0.);
+         << dof_handler.n_dofs() << "  newton " << last_newton << "  lin "
+         << last_linear << "  min J " << std::setprecision(2) << last_min_J
+         << "  GI " << last_gi << "  " << clock_string(elapsed) << " eta "
+         << clock_string(t > 0. ? elapsed * (end - t) / t : 0.);
     pcout << line.str() << std::endl;
   }
 
@@ -642,8 +640,8 @@ namespace sulcus
           << dof_handler.n_dofs() << " dofs, "
           << Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s), "
           << distance.n_simplices() << " surface simplices, schedule "
-          << (growth.schedule == GrowthLaw<dim>::Schedule::rate ? "rate" :
-                                                                  "ratio")
+          << (growth.schedule == GrowthLaw<dim>::Schedule::rate ? "rate"
+                                                                : "ratio")
           << std::endl;
 
     double t = 0.;
@@ -656,67 +654,64 @@ namespace sulcus
       write_output(0., false);
     next_output_time = prm.output.interval;
 
-    const double end = prm.steps.end_time;
-    dt               = prm.steps.initial_step;
+    const double end                  = prm.steps.end_time;
+    dt                                = prm.steps.initial_step;
     unsigned int consecutive_cutbacks = 0;
     cutbacks                          = 0;
     while (t < end - 1e-12)
+    {
+      dt           = std::min(dt, end - t);
+      old_solution = solution;
+      ghosted_old  = old_solution;
+      if (prm.newton.extrapolate && step > 0 && dt_older > 0.)
       {
-        dt           = std::min(dt, end - t);
-        old_solution = solution;
-        ghosted_old  = old_solution;
-        if (prm.newton.extrapolate && step > 0 && dt_older > 0.)
-          {
-            solution.add(dt / dt_older, old_solution);
-            solution.add(-dt / dt_older, older_solution);
-          }
-        const NewtonResult r = solve_step(t + dt);
-        if (r.converged)
-          {
-            older_solution = old_solution;
-            dt_older       = dt;
-            t += dt;
-            ++step;
-            last_newton = r.iterations;
-            last_linear = r.linear_iterations;
-            postprocess_step(t, r.iterations, r.linear_iterations);
-            print_progress(t);
-            const bool last = t >= end - 1e-12;
-            if (!last && prm.output.interval > 0. &&
-                t >= next_output_time - 1e-12)
-              {
-                write_output(t, false);
-                while (next_output_time <= t + 1e-12)
-                  next_output_time += prm.output.interval;
-              }
-            if (r.iterations <= prm.steps.easy_newton)
-              dt = std::min(dt * prm.steps.growth_factor,
-                            prm.steps.maximum_step);
-            cutbacks             = 0;
-            consecutive_cutbacks = 0;
-          }
-        else
-          {
-            solution = old_solution;
-            ++cutbacks;
-            ++consecutive_cutbacks;
-            pcout << "  cut back at t=" << t + dt << ": " << r.failure
-                  << "; dt " << dt << " -> " << dt / 2 << std::endl;
-            dt /= 2.;
-            if (consecutive_cutbacks > prm.steps.max_cutbacks ||
-                dt < prm.steps.minimum_step)
-              {
-                write_output(t, true);
-                std::ostringstream s;
-                s << "cannot grow past t = " << t << ": " << r.failure
-                  << " even with dt = " << 2 * dt << " after "
-                  << consecutive_cutbacks
-                  << " cut-backs; the last converged state is written";
-                timer.print_summary();
-                return s.str();
-              }
-          }
+        solution.add(dt / dt_older, old_solution);
+        solution.add(-dt / dt_older, older_solution);
       }
+      const NewtonResult r = solve_step(t + dt);
+      if (r.converged)
+      {
+        older_solution = old_solution;
+        dt_older       = dt;
+        t += dt;
+        ++step;
+        last_newton = r.iterations;
+        last_linear = r.linear_iterations;
+        postprocess_step(t, r.iterations, r.linear_iterations);
+        print_progress(t);
+        const bool last = t >= end - 1e-12;
+        if (!last && prm.output.interval > 0. && t >= next_output_time - 1e-12)
+        {
+          write_output(t, false);
+          while (next_output_time <= t + 1e-12)
+            next_output_time += prm.output.interval;
+        }
+        if (r.iterations <= prm.steps.easy_newton)
+          dt = std::min(dt * prm.steps.growth_factor, prm.steps.maximum_step);
+        cutbacks             = 0;
+        consecutive_cutbacks = 0;
+      }
+      else
+      {
+        solution = old_solution;
+        ++cutbacks;
+        ++consecutive_cutbacks;
+        pcout << "  cut back at t=" << t + dt << ": " << r.failure << "; dt "
+              << dt << " -> " << dt / 2 << std::endl;
+        dt /= 2.;
+        if (consecutive_cutbacks > prm.steps.max_cutbacks
+            || dt < prm.steps.minimum_step)
+        {
+          write_output(t, true);
+          std::ostringstream s;
+          s << "cannot grow past t = " << t << ": " << r.failure
+            << " even with dt = " << 2 * dt << " after " << consecutive_cutbacks
+            << " cut-backs; the last converged state is written";
+          timer.print_summary();
+          return s.str();
+        }
+      }
+    }
     write_output(t, true);
     if (first_contact_step < 0)
       pcout << "note: no self-contact of the outer surface up to t = " << t

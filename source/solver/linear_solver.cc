@@ -14,8 +14,9 @@ namespace sulcus
 {
   template <int dim>
   LinearSolver<dim>::LinearSolver(const LinearSolverParameters &parameters)
-    : prm(parameters)
-  {}
+      : prm(parameters)
+  {
+  }
 
 
 
@@ -41,37 +42,33 @@ namespace sulcus
     const unsigned int n_modes = dim == 2 ? 3 : 6;
     modes.assign(n_modes, std::vector<double>(owned.n_elements(), 0.));
 
-    const Quadrature<dim>      support(fe.get_unit_support_points());
-    FEValues<dim>              fe_values(mapping,
-                            fe,
-                            support,
-                            update_quadrature_points);
+    const Quadrature<dim> support(fe.get_unit_support_points());
+    FEValues<dim> fe_values(mapping, fe, support, update_quadrature_points);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            if (owned.is_element(dofs[i]))
-              {
-                const unsigned int c   = fe.system_to_component_index(i).first;
-                const auto         pos = owned.index_within_set(dofs[i]);
-                const Point<dim>  &x   = fe_values.quadrature_point(i);
-                modes[c][pos]          = 1.; // translation along c
-                if (dim == 2)
-                  modes[2][pos] = (c == 0 ? -x[1] : x[0]);
-                else
-                  {
-                    // rotations about z, x, y
-                    const double r[3][3] = {{-x[1], x[0], 0.},
-                                            {0., -x[2], x[1]},
-                                            {x[2], 0., -x[0]}};
-                    for (unsigned int m = 0; m < 3; ++m)
-                      modes[3 + m][pos] = r[m][c];
-                  }
-              }
-        }
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          if (owned.is_element(dofs[i]))
+          {
+            const unsigned int c   = fe.system_to_component_index(i).first;
+            const auto         pos = owned.index_within_set(dofs[i]);
+            const Point<dim>  &x   = fe_values.quadrature_point(i);
+            modes[c][pos]          = 1.; // translation along c
+            if (dim == 2)
+              modes[2][pos] = (c == 0 ? -x[1] : x[0]);
+            else
+            {
+              // rotations about z, x, y
+              const double r[3][3]
+                = {{-x[1], x[0], 0.}, {0., -x[2], x[1]}, {x[2], 0., -x[0]}};
+              for (unsigned int m = 0; m < 3; ++m)
+                modes[3 + m][pos] = r[m][c];
+            }
+          }
+      }
   }
 
 
@@ -96,11 +93,11 @@ namespace sulcus
     const Epetra_Map &map = matrix.trilinos_matrix().DomainMap();
     null_space = std::make_unique<Epetra_MultiVector>(map, modes.size());
     for (int i = 0; i < map.NumMyElements(); ++i)
-      {
-        const auto pos = owned.index_within_set(map.GID(i));
-        for (unsigned int m = 0; m < modes.size(); ++m)
-          (*null_space)[m][i] = modes[m][pos];
-      }
+    {
+      const auto pos = owned.index_within_set(map.GID(i));
+      for (unsigned int m = 0; m < modes.size(); ++m)
+        (*null_space)[m][i] = modes[m][pos];
+    }
     list.set("null space: type", "pre-computed");
     list.set("null space: dimension", static_cast<int>(modes.size()));
     list.set("null space: vectors", null_space->Values());
@@ -117,45 +114,43 @@ namespace sulcus
                            const double                          tolerance)
   {
     Result     result;
-    const bool direct =
-      prm.type == LinearSolverParameters::Type::direct ||
-      (prm.type == LinearSolverParameters::Type::automatic &&
-       n_dofs <= prm.direct_threshold);
+    const bool direct = prm.type == LinearSolverParameters::Type::direct
+                        || (prm.type == LinearSolverParameters::Type::automatic
+                            && n_dofs <= prm.direct_threshold);
     if (direct)
-      {
-        SolverControl                  control(1, 0.);
-        TrilinosWrappers::SolverDirect solver(
-          control, TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                                   "Amesos_Klu"));
-        solver.solve(matrix, x, rhs);
-        result.method     = "direct";
-        result.iterations = 1;
-        return result;
-      }
+    {
+      SolverControl                  control(1, 0.);
+      TrilinosWrappers::SolverDirect solver(
+        control,
+        TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+      solver.solve(matrix, x, rhs);
+      result.method     = "direct";
+      result.iterations = 1;
+      return result;
+    }
 
     build_preconditioner(matrix);
     const double target = tolerance * rhs.l2_norm();
     if (prm.type != LinearSolverParameters::Type::gmres)
+    {
+      SolverControl control(prm.max_iterations, target);
+      SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+      try
       {
-        SolverControl control(prm.max_iterations, target);
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-        try
-          {
-            x = 0.;
-            cg.solve(matrix, x, rhs, amg);
-            result.method     = "cg";
-            result.iterations = control.last_step();
-            return result;
-          }
-        catch (const SolverControl::NoConvergence &)
-          {
-            result.iterations = control.last_step();
-          }
+        x = 0.;
+        cg.solve(matrix, x, rhs, amg);
+        result.method     = "cg";
+        result.iterations = control.last_step();
+        return result;
       }
+      catch (const SolverControl::NoConvergence &)
+      {
+        result.iterations = control.last_step();
+      }
+    }
     SolverControl control(prm.max_iterations, target);
     SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
-      control,
-      SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100));
+      control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100));
     x = 0.;
     gmres.solve(matrix, x, rhs, amg);
     result.method = result.iterations > 0 ? "cg>gmres" : "gmres";

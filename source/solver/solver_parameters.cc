@@ -174,11 +174,11 @@ namespace sulcus
   LinearSolverParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Linear solver");
-    const std::string t = prm.get("Type");
-    type = t == "direct" ? Type::direct :
-           t == "cg"     ? Type::cg :
-           t == "gmres"  ? Type::gmres :
-                           Type::automatic;
+    const std::string t   = prm.get("Type");
+    type                  = t == "direct"  ? Type::direct
+                            : t == "cg"    ? Type::cg
+                            : t == "gmres" ? Type::gmres
+                                           : Type::automatic;
     direct_threshold      = prm.get_integer("Direct solver threshold");
     tolerance             = prm.get_double("Tolerance");
     eisenstat_walker      = prm.get_bool("Eisenstat-Walker");

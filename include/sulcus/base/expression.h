@@ -45,8 +45,8 @@ namespace sulcus
     path() const;
 
   private:
-    std::string                          expression;
-    std::string                          entry;
+    std::string                                expression;
+    std::string                                entry;
     std::shared_ptr<const FunctionParser<dim>> parser;
   };
 } // namespace sulcus

@@ -52,9 +52,9 @@ namespace sulcus
 
     Type                type = Type::ellipsoid;
     std::vector<double> semi_axes;
-    double              layer_width = 1.;
-    double              layer_depth = 0.5;
-    Lateral             lateral     = Lateral::periodic;
+    double              layer_width         = 1.;
+    double              layer_depth         = 0.5;
+    Lateral             lateral             = Lateral::periodic;
     unsigned int        global_refinements  = 3;
     unsigned int        cortex_refinements  = 2;
     double              cortex_depth_factor = 2.;

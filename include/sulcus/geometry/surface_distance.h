@@ -21,9 +21,10 @@ namespace sulcus
    * boundary faces with the given boundary ids, as segments (2D) or as two
    * triangles per quadrilateral (3D), gathered from all MPI ranks so that
    * every rank can answer for any point. Queries use an R-tree of the
-   * faces' bounding boxes and walk the boxes in order of distance until no
-   * box can hold a closer point, so the answer is the nearest point on the
-   * faces (not the nearest vertex) in O(log n) typical time.
+   * faces' bounding boxes: the k nearest boxes are examined, k growing until
+   * the farthest of them is farther than the best exact distance, so the
+   * answer is the nearest point on the faces (not the nearest vertex) in
+   * O(log n) typical time.
    */
   template <int dim>
   class SurfaceDistance
@@ -34,7 +35,7 @@ namespace sulcus
      * vertex positions (the faces as the linear mapping sees them).
      */
     void
-    reinit(const Triangulation<dim>          &tria,
+    reinit(const Triangulation<dim>           &tria,
            const std::set<types::boundary_id> &ids);
 
     /**
@@ -54,8 +55,8 @@ namespace sulcus
     simplices() const;
 
   private:
-    using BoostPoint =
-      boost::geometry::model::point<double, dim, boost::geometry::cs::cartesian>;
+    using BoostPoint = boost::geometry::model::
+      point<double, dim, boost::geometry::cs::cartesian>;
     using Box   = boost::geometry::model::box<BoostPoint>;
     using Value = std::pair<Box, unsigned int>;
 

@@ -50,10 +50,10 @@ namespace sulcus
     double
     bulk_modulus(double d, double h) const;
 
-    double mu_gray      = 1.;
-    double mu_white     = 1.;
-    double bulk_ratio   = 5.;
-    double sharpness    = 10.;
+    double mu_gray    = 1.;
+    double mu_white   = 1.;
+    double bulk_ratio = 5.;
+    double sharpness  = 10.;
 
   private:
     Expression<1> h;

@@ -103,16 +103,16 @@ namespace sulcus
     double          alpha_gray  = 1.9;
     double          alpha_white = 0.;
     Expression<dim> mask_function;
-    bool            mask_is_one  = true;
+    bool            mask_is_one   = true;
     unsigned int    tau_intervals = 20;
 
     double                      amplitude = 0.;
     std::vector<Tensor<1, dim>> wave_vectors;
     std::vector<double>         phases;
 
-    double              t_now          = 0.;
-    double              h_now          = 1.;
-    double              gray_ratio_now = 1.;
+    double              t_now           = 0.;
+    double              h_now           = 1.;
+    double              gray_ratio_now  = 1.;
     double              white_ratio_now = 1.;
     std::vector<double> tau_weights;
     std::vector<double> tau_thickness;

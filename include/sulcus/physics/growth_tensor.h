@@ -38,11 +38,11 @@ namespace sulcus
       const double   a = 1. / stretch;
       const double   b = isotropic ? 0. : 1. - a;
       for (unsigned int i = 0; i < dim; ++i)
-        {
-          Gi[i][i] += a;
-          for (unsigned int j = 0; j < dim; ++j)
-            Gi[i][j] += b * normal[i] * normal[j];
-        }
+      {
+        Gi[i][i] += a;
+        for (unsigned int j = 0; j < dim; ++j)
+          Gi[i][j] += b * normal[i] * normal[j];
+      }
       return Gi;
     }
 
@@ -53,11 +53,11 @@ namespace sulcus
       Tensor<2, dim> G;
       const double   b = isotropic ? 0. : 1. - stretch;
       for (unsigned int i = 0; i < dim; ++i)
-        {
-          G[i][i] += stretch;
-          for (unsigned int j = 0; j < dim; ++j)
-            G[i][j] += b * normal[i] * normal[j];
-        }
+      {
+        G[i][i] += stretch;
+        for (unsigned int j = 0; j < dim; ++j)
+          G[i][j] += b * normal[i] * normal[j];
+      }
       return G;
     }
 

@@ -47,12 +47,12 @@ namespace sulcus
      * unspecified) if det A <= 0, where the energy is not defined.
      */
     static bool
-    evaluate(const Tensor<2, dim>     &F,
-             const GrowthTensor<dim>  &G,
-             double                    mu,
-             double                    kappa,
-             bool                      need_tangent,
-             MaterialResponse<dim>    &out);
+    evaluate(const Tensor<2, dim>    &F,
+             const GrowthTensor<dim> &G,
+             double                   mu,
+             double                   kappa,
+             bool                     need_tangent,
+             MaterialResponse<dim>   &out);
   };
 } // namespace sulcus
 

@@ -66,9 +66,9 @@ namespace sulcus
     /** Sums and extremes of one pass over the cells. */
     struct Assembly
     {
-      bool   valid  = true;
-      double energy = 0.;
-      double min_J  = 1.;
+      bool   valid         = true;
+      double energy        = 0.;
+      double min_J         = 1.;
       double residual_norm = 0.;
     };
 
@@ -111,10 +111,10 @@ namespace sulcus
     double
     wall_time() const;
 
-    ProblemParameters prm;
-    std::string       output_dir;
-    MPI_Comm          comm;
-    std::ostream     &screen;
+    ProblemParameters  prm;
+    std::string        output_dir;
+    MPI_Comm           comm;
+    std::ostream      &screen;
     ConditionalOStream pcout;
     /** Parsed first: a bad entry must throw before any MPI object exists. */
     GrowthLaw<dim> growth;
@@ -139,19 +139,19 @@ namespace sulcus
     TrilinosWrappers::MPI::Vector             ghosted_old;
     std::unique_ptr<LinearSolver<dim>>        linear_solver;
 
-    SurfaceDistance<dim>              distance;
-    std::vector<GrowthPoint<dim>>     growth_points;
+    SurfaceDistance<dim>          distance;
+    std::vector<GrowthPoint<dim>> growth_points;
 
-    double       dt       = 0.;
-    double       dt_older = 0.;
-    unsigned int step     = 0;
-    unsigned int cutbacks = 0;
-    unsigned int last_newton = 0;
-    unsigned int last_linear = 0;
-    double       dissipated_energy = 0.;
-    double       last_energy       = 0.;
-    double       last_min_J        = 1.;
-    double       last_gi           = 1.;
+    double       dt                 = 0.;
+    double       dt_older           = 0.;
+    unsigned int step               = 0;
+    unsigned int cutbacks           = 0;
+    unsigned int last_newton        = 0;
+    unsigned int last_linear        = 0;
+    double       dissipated_energy  = 0.;
+    double       last_energy        = 0.;
+    double       last_min_J         = 1.;
+    double       last_gi            = 1.;
     int          first_contact_step = -1;
     double       first_contact_t    = -1.;
     unsigned int output_counter     = 0;

@@ -60,11 +60,11 @@ namespace sulcus
     void
     parse_parameters(ParameterHandler &prm);
 
-    Type         type             = Type::automatic;
-    unsigned int direct_threshold = 60000;
-    double       tolerance        = 1e-3;
-    bool         eisenstat_walker = true;
-    unsigned int max_iterations   = 2000;
+    Type         type                  = Type::automatic;
+    unsigned int direct_threshold      = 60000;
+    double       tolerance             = 1e-3;
+    bool         eisenstat_walker      = true;
+    unsigned int max_iterations        = 2000;
     double       aggregation_threshold = 1e-4;
     unsigned int smoother_sweeps       = 2;
   };
