@@ -9,6 +9,10 @@
 #   np = N      run under mpirun with N ranks (default: no mpirun)
 #   columns = a,b,c   the statistics.csv columns to compare (default: all
 #               but wall_time_s)
+#   refinements = 2 3 4   run the case once per value of "Global
+#               refinements" and write, for each, the last row of the
+#               columns and the observed orders log2(e_coarse / e_fine) of
+#               the columns whose name ends in _error (a convergence table)
 # The output holds the exit code, the error line (with the directory of the
 # case removed), and statistics.csv with numbers rounded to 9 significant
 # digits and |x| < 1e-10 written as 0, so that it is deterministic.
@@ -18,8 +22,47 @@ key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
 expect=$(key exit); expect=${expect:-0}
 np=$(key np)
 columns=$(key columns)
+refinements=$(key refinements)
 
 rm -rf results output
+
+# A convergence table: one run per refinement level.
+if [ -n "$refinements" ]; then
+  : > table.csv
+  for r in $refinements; do
+    sed "s/set Global refinements *= *[0-9]*/set Global refinements = $r/" \
+      "$prm" > level.prm
+    rm -rf results
+    "$exe" --output-dir results level.prm > screen.log 2>&1 || {
+      echo "refinement $r failed:"; cat screen.log; exit 1; }
+    awk -F, -v want="$columns" -v r="$r" '
+      NR == 1 { for (i = 1; i <= NF; ++i) name[i] = $i; n = NF }
+      END {
+        m = split(want, w, ",")
+        line = "refinements=" r
+        for (j = 1; j <= m; ++j)
+          for (i = 1; i <= n; ++i)
+            if (name[i] == w[j]) line = line "," w[j] "=" last[i]
+        print line
+      }
+      NR > 1 { for (i = 1; i <= NF; ++i) last[i] = $i }' \
+      results/statistics.csv >> table.csv
+  done
+  awk -F, '
+    {
+      printf "%s", $1
+      for (i = 2; i <= NF; ++i) {
+        split($i, kv, "=")
+        printf ",%s=%.4g", kv[1], kv[2]
+        if (kv[1] ~ /_error$/ && NR > 1 && kv[2] > 0)
+          printf ",order=%.2f", log(prev[i] / kv[2]) / log(2)
+        prev[i] = kv[2]
+      }
+      printf "\n"
+    }' table.csv > output
+  exit 0
+fi
+
 if [ -n "$np" ]; then
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
     mpirun -np "$np" --oversubscribe "$exe" --output-dir results "$prm" \

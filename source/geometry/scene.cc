@@ -22,11 +22,14 @@ namespace sulcus
     prm.enter_subsection("Scene");
     prm.declare_entry("Type",
                       "ellipsoid",
-                      Patterns::Selection("ellipsoid|layer"),
+                      Patterns::Selection("ellipsoid|layer|box"),
                       "'ellipsoid': a free ellipse (2D, plane strain) or "
                       "ellipsoid (3D); a disk or ball if the semi-axes are "
                       "equal. 'layer': a growing film on a substrate block, "
-                      "clamped at the bottom.");
+                      "clamped at the bottom. 'box': the unit square or "
+                      "cube, for the method of manufactured solutions only "
+                      "(its whole boundary takes the manufactured "
+                      "displacement).");
     prm.declare_entry("Semi-axes",
                       "1, 1",
                       Patterns::List(Patterns::Double(0.), 2, 3),
@@ -76,7 +79,10 @@ namespace sulcus
                                     const unsigned int dim)
   {
     prm.enter_subsection("Scene");
-    type      = prm.get("Type") == "layer" ? Type::layer : Type::ellipsoid;
+    const std::string name = prm.get("Type");
+    type = name == "layer" ? Type::layer :
+           name == "box"   ? Type::box :
+                             Type::ellipsoid;
     semi_axes = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Semi-axes")));
     layer_width = prm.get_double("Layer width");
@@ -125,6 +131,13 @@ namespace sulcus
   Scene<dim>::create_coarse_mesh(
     parallel::distributed::Triangulation<dim> &tria) const
   {
+    if (prm.type == SceneParameters::Type::box)
+      {
+        // All of the boundary is the outer surface and carries the
+        // manufactured displacement.
+        GridGenerator::hyper_cube(tria, 0., 1.);
+        return;
+      }
     if (prm.type == SceneParameters::Type::ellipsoid)
     {
       Tensor<1, dim> axes;
@@ -318,7 +331,9 @@ namespace sulcus
       return;
     }
 
-    const FEValuesExtractors::Vector displacement(0);
+    if (prm.type == SceneParameters::Type::box)
+      return; // Dirichlet data come from the manufactured solution.
+
     if (prm.lateral == SceneParameters::Lateral::periodic)
       for (unsigned int d = 0; d + 1 < dim; ++d)
         DoFTools::make_periodicity_constraints(dof_handler,
@@ -355,6 +370,8 @@ namespace sulcus
   {
     if (prm.type == SceneParameters::Type::ellipsoid)
       return *std::max_element(prm.semi_axes.begin(), prm.semi_axes.end());
+    if (prm.type == SceneParameters::Type::box)
+      return 1.;
     return prm.layer_depth;
   }
 
@@ -365,6 +382,15 @@ namespace sulcus
   Scene<dim>::is_free_body() const
   {
     return prm.type == SceneParameters::Type::ellipsoid;
+  }
+
+
+
+  template <int dim>
+  bool
+  Scene<dim>::has_closed_surface() const
+  {
+    return prm.type != SceneParameters::Type::layer;
   }
 
 

@@ -24,7 +24,9 @@ namespace sulcus
                                                    "wall_time_s",
                                                    "thickness",
                                                    "dissipated_energy",
-                                                   "self_intersections"};
+                                                   "self_intersections",
+                                                   "displacement_l2_error",
+                                                   "displacement_h1_error"};
     return names;
   }
 

@@ -6,6 +6,7 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/input_error.h>
 #include <sulcus/output/deformed_surface.h>
@@ -13,6 +14,7 @@
 #include <sulcus/solver/growth_problem.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +45,24 @@ namespace sulcus
       law.parse_parameters(prm);
       return law;
     }
+
+    template <int dim>
+    ManufacturedSolution<dim>
+    parsed_manufactured_solution(ParameterHandler      &prm,
+                                 const SceneParameters &scene)
+    {
+      ManufacturedSolution<dim> m;
+      m.parse_parameters(prm);
+      const bool box = scene.type == SceneParameters::Type::box;
+      if (m.enabled && !box)
+        throw InputError("Manufactured solution/Enable",
+                         "a manufactured solution needs Scene/Type = box");
+      if (box && !m.enabled)
+        throw InputError("Scene/Type",
+                         "the box scene is only for manufactured solutions "
+                         "(set Manufactured solution/Enable = true)");
+      return m;
+    }
   } // namespace
 
 
@@ -58,6 +78,7 @@ namespace sulcus
       , screen(screen)
       , pcout(screen, Utilities::MPI::this_mpi_process(comm) == 0)
       , growth(parsed_growth_law<dim>(handler))
+    , manufactured(parsed_manufactured_solution<dim>(handler, prm.scene))
       , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
       , scene(prm.scene)
       , triangulation(comm,
@@ -117,6 +138,12 @@ namespace sulcus
     constraints.reinit(relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, constraints);
     scene.add_displacement_constraints(dof_handler, constraints);
+    if (manufactured.enabled)
+      VectorTools::interpolate_boundary_values(mapping,
+                                               dof_handler,
+                                               BoundaryId::outer,
+                                               Functions::ZeroFunction<dim>(dim),
+                                               constraints);
     constraints.close();
 
     TrilinosWrappers::SparsityPattern sparsity(owned_dofs,
@@ -183,8 +210,9 @@ namespace sulcus
 
     const double eta
       = prm.steps.viscosity > 0. && dt > 0. ? prm.steps.viscosity / dt : 0.;
-    UpdateFlags flags = update_gradients | update_JxW_values;
-    if (eta > 0.)
+    const bool  forced = manufactured.enabled;
+    UpdateFlags flags  = update_gradients | update_JxW_values;
+    if (eta > 0. || forced)
       flags |= update_values;
     FEValues<dim>                    fe_values(mapping, fe, quadrature, flags);
     const unsigned int               n  = fe.n_dofs_per_cell();
@@ -242,7 +270,7 @@ namespace sulcus
         for (unsigned int i = 0; i < n; ++i)
         {
           grad_N[i] = fe_values.shape_grad_component(i, q, comp[i]);
-          if (eta > 0.)
+          if (eta > 0. || forced)
             N[i] = fe_values.shape_value_component(i, q, comp[i]);
         }
         for (unsigned int i = 0; i < n; ++i)
@@ -252,6 +280,9 @@ namespace sulcus
           if (eta > 0.)
             cell_rhs(i)
               += eta * (values[q][ci] - old_values[q][ci]) * N[i] * JxW;
+          if (forced)
+            cell_rhs(i) -= body_forces[cell->active_cell_index() * nq + q][ci]
+                           * N[i] * JxW;
           if (!with_matrix)
             continue;
           // C[ci][J][cj][L] gN_i[J]: contract once per i.
@@ -294,11 +325,61 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  GrowthProblem<dim>::apply_manufactured_boundary_values(const double t)
+  {
+    manufactured.set_time(t);
+    std::map<types::global_dof_index, double> values;
+    VectorTools::interpolate_boundary_values(
+      mapping, dof_handler, BoundaryId::outer, manufactured, values);
+    for (const auto &[dof, value] : values)
+      if (owned_dofs.is_element(dof))
+        solution(dof) = value;
+    solution.compress(VectorOperation::insert);
+  }
+
+
+
+  template <int dim>
+  void
+  GrowthProblem<dim>::compute_body_forces(const double t)
+  {
+    manufactured.set_time(t);
+    const unsigned int nq = quadrature.size();
+    const double       h  = growth.current_thickness();
+    body_forces.assign(triangulation.n_active_cells() * nq, Tensor<1, dim>());
+    FEValues<dim> fe_values(mapping, fe, quadrature, update_quadrature_points);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int q = 0; q < nq; ++q)
+            {
+              const unsigned int k  = cell->active_cell_index() * nq + q;
+              const auto        &gp = growth_points[k];
+              const double       mu = prm.profile.shear_modulus(gp.distance, h);
+              body_forces[k]        = manufactured.body_force(
+                fe_values.quadrature_point(q),
+                growth.growth_tensor(gp),
+                mu,
+                prm.profile.bulk_ratio * mu);
+            }
+        }
+  }
+
+
+
+  template <int dim>
   typename GrowthProblem<dim>::NewtonResult
   GrowthProblem<dim>::solve_step(const double t)
   {
     NewtonResult result;
     growth.set_time(t, prm.profile);
+    if (manufactured.enabled)
+    {
+      compute_body_forces(t);
+      apply_manufactured_boundary_values(t);
+    }
 
     Assembly a = assemble(solution, true);
     if (!a.valid)
@@ -306,7 +387,9 @@ namespace sulcus
       // The extrapolated guess is inverted somewhere: start from the last
       // state instead.
       solution = old_solution;
-      a        = assemble(solution, true);
+      if (manufactured.enabled)
+        apply_manufactured_boundary_values(t);
+      a = assemble(solution, true);
       if (!a.valid)
       {
         result.failure = "det F <= 0 at the start of the step";
@@ -458,7 +541,7 @@ namespace sulcus
       // An open surface (the top of a layer block) is traversed twice by
       // the boundary of its convex hull, so its flat state has GI = 1
       // only with the factor 2.
-      gi = (scene.is_free_body() ? 1. : 2.) * measure
+      gi = (scene.has_closed_surface() ? 1. : 2.) * measure
            / surface.convex_hull_measure();
       contacts = surface.count_self_intersections();
     }
@@ -475,6 +558,29 @@ namespace sulcus
             << " crossing face pairs; contact is not modelled)" << std::endl;
     }
 
+    // Errors against the manufactured solution (0 without one).
+    std::array<double, 2> errors = {{0., 0.}};
+    if (manufactured.enabled)
+      {
+        manufactured.set_time(t);
+        const QGauss<dim> error_quadrature(prm.degree + 2);
+        Vector<float>     cellwise(triangulation.n_active_cells());
+        const VectorTools::NormType norms[2] = {VectorTools::L2_norm,
+                                                VectorTools::H1_seminorm};
+        for (unsigned int k = 0; k < 2; ++k)
+          {
+            VectorTools::integrate_difference(mapping,
+                                              dof_handler,
+                                              ghosted,
+                                              manufactured,
+                                              cellwise,
+                                              error_quadrature,
+                                              norms[k]);
+            errors[k] = VectorTools::compute_global_error(triangulation,
+                                                          cellwise,
+                                                          norms[k]);
+          }
+      }
     statistics.add_row({double(step),
                         0.,
                         t,
@@ -492,7 +598,9 @@ namespace sulcus
                         wall_time(),
                         prm.profile.thickness(t),
                         dissipated_energy,
-                        double(contacts)});
+                        double(contacts),
+                        errors[0],
+                        errors[1]});
   }
 
 
@@ -646,6 +754,8 @@ namespace sulcus
 
     double t = 0.;
     growth.set_time(0., prm.profile);
+    if (manufactured.enabled)
+      compute_body_forces(0.);
     const Assembly initial = assemble(solution, false);
     last_energy            = initial.energy;
     last_min_J             = initial.min_J;

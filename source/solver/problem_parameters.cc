@@ -1,4 +1,5 @@
 #include <sulcus/physics/growth_law.h>
+#include <sulcus/solver/manufactured_solution.h>
 #include <sulcus/solver/problem_parameters.h>
 
 namespace sulcus
@@ -25,6 +26,7 @@ namespace sulcus
     SceneParameters::declare_parameters(prm);
     CorticalProfile::declare_parameters(prm);
     GrowthLaw<2>::declare_parameters(prm);
+    ManufacturedSolution<2>::declare_parameters(prm);
     NewtonParameters::declare_parameters(prm);
     StepParameters::declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm);

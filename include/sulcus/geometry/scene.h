@@ -36,7 +36,8 @@ namespace sulcus
     enum class Type
     {
       ellipsoid,
-      layer
+      layer,
+      box
     };
     enum class Lateral
     {
@@ -116,6 +117,10 @@ namespace sulcus
     /** True for a body held only against rigid motion (no supports). */
     bool
     is_free_body() const;
+
+    /** False for the open top surface of the layer block. */
+    bool
+    has_closed_surface() const;
 
     const SceneParameters &
     parameters() const;

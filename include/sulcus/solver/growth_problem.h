@@ -17,6 +17,7 @@
 #include <sulcus/output/statistics.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/solver/linear_solver.h>
+#include <sulcus/solver/manufactured_solution.h>
 #include <sulcus/solver/problem_parameters.h>
 
 #include <chrono>
@@ -108,6 +109,14 @@ namespace sulcus
     void
     print_progress(double t) const;
 
+    /** Impose the manufactured displacement at time t on the boundary. */
+    void
+    apply_manufactured_boundary_values(double t);
+
+    /** Body force of the manufactured solution at time t, per point. */
+    void
+    compute_body_forces(double t);
+
     double
     wall_time() const;
 
@@ -117,8 +126,9 @@ namespace sulcus
     std::ostream      &screen;
     ConditionalOStream pcout;
     /** Parsed first: a bad entry must throw before any MPI object exists. */
-    GrowthLaw<dim> growth;
-    TimerOutput    timer;
+    GrowthLaw<dim>            growth;
+    ManufacturedSolution<dim> manufactured;
+    TimerOutput               timer;
 
     Scene<dim> scene;
 
@@ -141,6 +151,8 @@ namespace sulcus
 
     SurfaceDistance<dim>          distance;
     std::vector<GrowthPoint<dim>> growth_points;
+    /** Body force of the manufactured solution at the quadrature points. */
+    std::vector<Tensor<1, dim>> body_forces;
 
     double       dt                 = 0.;
     double       dt_older           = 0.;
