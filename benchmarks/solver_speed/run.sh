@@ -23,7 +23,7 @@ run_case() {
   dim=$1 np=$2 ref=$3 solver=$4 base=$5
   prm="$work/case.prm"
   sed -e "s/set Global refinements *= *[0-9]*/set Global refinements = $ref/" \
-      -e "s/^  set Type = cg$//" "$base" > "$prm"
+      -e "/^  set Type = cg$/d" -e "/^  set Interval = /d" "$base" > "$prm"
   cat >> "$prm" <<PRM
 subsection Linear solver
   set Type = $solver
@@ -44,7 +44,7 @@ PRM
     start=$(date +%s.%N)
     mpirun -np "$np" --oversubscribe "$build/sulcus" --output-dir "$work/out" "$prm" > "$work/log" 2>&1
     end=$(date +%s.%N)
-    times="$times $(echo "$end - $start" | bc -l)"
+    times="$times $(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')"
   done
   median=$(echo $times | tr ' ' '\n' | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
   awk -F, -v dim="$dim" -v np="$np" -v ref="$ref" -v solver="$solver" -v wall="$median" '
@@ -64,10 +64,11 @@ for ref in 3 4 5; do
     run_case 2 1 "$ref" "$solver" "$top/parameter_files/default.prm"
   done
 done
+# A sparse LU of the 3D ellipsoid at refinement 2 (57k DoFs) takes
+# minutes: the direct solver is only timed at refinement 1.
+run_case 3 2 1 direct "$top/parameter_files/ellipsoid_3d.prm"
 for ref in 1 2; do
-  for solver in direct cg; do
-    run_case 3 2 "$ref" "$solver" "$top/parameter_files/ellipsoid_3d.prm"
-  done
+  run_case 3 2 "$ref" cg "$top/parameter_files/ellipsoid_3d.prm"
 done
 
 if command -v gnuplot > /dev/null; then
