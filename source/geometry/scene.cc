@@ -80,10 +80,10 @@ namespace sulcus
   {
     prm.enter_subsection("Scene");
     const std::string name = prm.get("Type");
-    type = name == "layer" ? Type::layer :
-           name == "box"   ? Type::box :
-                             Type::ellipsoid;
-    semi_axes = Utilities::string_to_double(
+    type                   = name == "layer" ? Type::layer
+                             : name == "box" ? Type::box
+                                             : Type::ellipsoid;
+    semi_axes              = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Semi-axes")));
     layer_width = prm.get_double("Layer width");
     layer_depth = prm.get_double("Layer depth");
@@ -132,12 +132,12 @@ namespace sulcus
     parallel::distributed::Triangulation<dim> &tria) const
   {
     if (prm.type == SceneParameters::Type::box)
-      {
-        // All of the boundary is the outer surface and carries the
-        // manufactured displacement.
-        GridGenerator::hyper_cube(tria, 0., 1.);
-        return;
-      }
+    {
+      // All of the boundary is the outer surface and carries the
+      // manufactured displacement.
+      GridGenerator::hyper_cube(tria, 0., 1.);
+      return;
+    }
     if (prm.type == SceneParameters::Type::ellipsoid)
     {
       Tensor<1, dim> axes;
@@ -373,15 +373,6 @@ namespace sulcus
     if (prm.type == SceneParameters::Type::box)
       return 1.;
     return prm.layer_depth;
-  }
-
-
-
-  template <int dim>
-  bool
-  Scene<dim>::is_free_body() const
-  {
-    return prm.type == SceneParameters::Type::ellipsoid;
   }
 
 

@@ -78,7 +78,7 @@ namespace sulcus
       , screen(screen)
       , pcout(screen, Utilities::MPI::this_mpi_process(comm) == 0)
       , growth(parsed_growth_law<dim>(handler))
-    , manufactured(parsed_manufactured_solution<dim>(handler, prm.scene))
+      , manufactured(parsed_manufactured_solution<dim>(handler, prm.scene))
       , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
       , scene(prm.scene)
       , triangulation(comm,
@@ -142,7 +142,8 @@ namespace sulcus
       VectorTools::interpolate_boundary_values(mapping,
                                                dof_handler,
                                                BoundaryId::outer,
-                                               Functions::ZeroFunction<dim>(dim),
+                                               Functions::ZeroFunction<dim>(
+                                                 dim),
                                                constraints);
     constraints.close();
 
@@ -351,20 +352,20 @@ namespace sulcus
     FEValues<dim> fe_values(mapping, fe, quadrature, update_quadrature_points);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        for (unsigned int q = 0; q < nq; ++q)
         {
-          fe_values.reinit(cell);
-          for (unsigned int q = 0; q < nq; ++q)
-            {
-              const unsigned int k  = cell->active_cell_index() * nq + q;
-              const auto        &gp = growth_points[k];
-              const double       mu = prm.profile.shear_modulus(gp.distance, h);
-              body_forces[k]        = manufactured.body_force(
-                fe_values.quadrature_point(q),
-                growth.growth_tensor(gp),
-                mu,
-                prm.profile.bulk_ratio * mu);
-            }
+          const unsigned int k  = cell->active_cell_index() * nq + q;
+          const auto        &gp = growth_points[k];
+          const double       mu = prm.profile.shear_modulus(gp.distance, h);
+          body_forces[k]
+            = manufactured.body_force(fe_values.quadrature_point(q),
+                                      growth.growth_tensor(gp),
+                                      mu,
+                                      prm.profile.bulk_ratio * mu);
         }
+      }
   }
 
 
@@ -561,26 +562,26 @@ namespace sulcus
     // Errors against the manufactured solution (0 without one).
     std::array<double, 2> errors = {{0., 0.}};
     if (manufactured.enabled)
+    {
+      manufactured.set_time(t);
+      const QGauss<dim>           error_quadrature(prm.degree + 2);
+      Vector<float>               cellwise(triangulation.n_active_cells());
+      const VectorTools::NormType norms[2]
+        = {VectorTools::L2_norm, VectorTools::H1_seminorm};
+      for (unsigned int k = 0; k < 2; ++k)
       {
-        manufactured.set_time(t);
-        const QGauss<dim> error_quadrature(prm.degree + 2);
-        Vector<float>     cellwise(triangulation.n_active_cells());
-        const VectorTools::NormType norms[2] = {VectorTools::L2_norm,
-                                                VectorTools::H1_seminorm};
-        for (unsigned int k = 0; k < 2; ++k)
-          {
-            VectorTools::integrate_difference(mapping,
-                                              dof_handler,
-                                              ghosted,
-                                              manufactured,
-                                              cellwise,
-                                              error_quadrature,
-                                              norms[k]);
-            errors[k] = VectorTools::compute_global_error(triangulation,
-                                                          cellwise,
-                                                          norms[k]);
-          }
+        VectorTools::integrate_difference(mapping,
+                                          dof_handler,
+                                          ghosted,
+                                          manufactured,
+                                          cellwise,
+                                          error_quadrature,
+                                          norms[k]);
+        errors[k] = VectorTools::compute_global_error(triangulation,
+                                                      cellwise,
+                                                      norms[k]);
       }
+    }
     statistics.add_row({double(step),
                         0.,
                         t,
@@ -699,8 +700,25 @@ namespace sulcus
       data_out.add_data_vector(rank, "rank");
       data_out.add_data_vector(level, "level");
       data_out.build_patches(mapping, prm.degree);
-      const std::string name = data_out.write_vtu_with_pvtu_record(
-        output_dir + "/", "solution", output_counter, comm, 5, 0);
+      // solution-NNNNN.R.vtu per rank and solution-NNNNN.pvtu
+      // (DESIGN.md §2; deal.II's write_vtu_with_pvtu_record would put an
+      // underscore before the counter).
+      const std::string  stem    = "solution-" + counter;
+      const unsigned int rank_id = Utilities::MPI::this_mpi_process(comm);
+      {
+        std::ofstream piece(output_dir + "/" + stem + "."
+                            + Utilities::int_to_string(rank_id) + ".vtu");
+        data_out.write_vtu(piece);
+      }
+      if (rank_id == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < Utilities::MPI::n_mpi_processes(comm); ++r)
+          pieces.push_back(stem + "." + Utilities::int_to_string(r) + ".vtu");
+        std::ofstream pvtu(output_dir + "/" + stem + ".pvtu");
+        data_out.write_pvtu_record(pvtu, pieces);
+      }
+      const std::string name = stem + ".pvtu";
       pvd_records.emplace_back(t, name);
       if (Utilities::MPI::this_mpi_process(comm) == 0)
       {

@@ -30,8 +30,9 @@ namespace sulcus
 
   template <int dim>
   ManufacturedSolution<dim>::ManufacturedSolution()
-    : Function<dim>(dim)
-  {}
+      : Function<dim>(dim)
+  {
+  }
 
 
 
@@ -61,34 +62,34 @@ namespace sulcus
   ManufacturedSolution<dim>::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Manufactured solution");
-    enabled                 = prm.get_bool("Enable");
-    const std::string text  = prm.get("Displacement");
+    enabled                = prm.get_bool("Enable");
+    const std::string text = prm.get("Displacement");
     prm.leave_subsection();
     if (!enabled)
       return;
     const auto parts = Utilities::split_string_list(text, ';');
     if (parts.size() != dim)
       throw InputError("Manufactured solution/Displacement",
-                       std::to_string(parts.size()) +
-                         " components given, the dimension needs " +
-                         std::to_string(dim));
+                       std::to_string(parts.size())
+                         + " components given, the dimension needs "
+                         + std::to_string(dim));
     u = std::make_shared<FunctionParser<dim>>(dim);
     std::ostringstream    muparser_text;
     std::streambuf *const cerr_buffer = std::cerr.rdbuf(muparser_text.rdbuf());
     try
-      {
-        u->initialize(dim == 2 ? "x,y,t" : "x,y,z,t",
-                      parts,
-                      std::map<std::string, double>{{"pi", M_PI}},
-                      true);
-        u->value(Point<dim>(), 0);
-      }
+    {
+      u->initialize(dim == 2 ? "x,y,t" : "x,y,z,t",
+                    parts,
+                    std::map<std::string, double>{{"pi", M_PI}},
+                    true);
+      u->value(Point<dim>(), 0);
+    }
     catch (const ExceptionBase &e)
-      {
-        std::cerr.rdbuf(cerr_buffer);
-        throw InputError("Manufactured solution/Displacement",
-                         "cannot parse the expressions '" + text + "'");
-      }
+    {
+      std::cerr.rdbuf(cerr_buffer);
+      throw InputError("Manufactured solution/Displacement",
+                       "cannot parse the expressions '" + text + "'");
+    }
     std::cerr.rdbuf(cerr_buffer);
   }
 
@@ -122,8 +123,10 @@ namespace sulcus
   {
     Tensor<1, dim> g;
     for (unsigned int e = 0; e < dim; ++e)
-      g[e] = derivative<dim, double>(
-        [&](const Point<dim> &x) { return u->value(x, component); }, p, e);
+      g[e] = derivative<dim, double>([&](const Point<dim> &x)
+                                     { return u->value(x, component); },
+                                     p,
+                                     e);
     return g;
   }
 
@@ -148,7 +151,8 @@ namespace sulcus
                                         const double             mu,
                                         const double             kappa) const
   {
-    const auto stress = [&](const Point<dim> &x) {
+    const auto stress = [&](const Point<dim> &x)
+    {
       Tensor<2, dim> F = displacement_gradient(x);
       for (unsigned int d = 0; d < dim; ++d)
         F[d][d] += 1.;
@@ -159,11 +163,11 @@ namespace sulcus
     };
     Tensor<1, dim> b;
     for (unsigned int J = 0; J < dim; ++J)
-      {
-        const Tensor<2, dim> dP = derivative<dim, Tensor<2, dim>>(stress, p, J);
-        for (unsigned int i = 0; i < dim; ++i)
-          b[i] -= dP[i][J];
-      }
+    {
+      const Tensor<2, dim> dP = derivative<dim, Tensor<2, dim>>(stress, p, J);
+      for (unsigned int i = 0; i < dim; ++i)
+        b[i] -= dP[i][J];
+    }
     return b;
   }
 

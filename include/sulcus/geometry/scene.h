@@ -114,10 +114,6 @@ namespace sulcus
     double
     length_scale() const;
 
-    /** True for a body held only against rigid motion (no supports). */
-    bool
-    is_free_body() const;
-
     /** False for the open top surface of the layer block. */
     bool
     has_closed_surface() const;
