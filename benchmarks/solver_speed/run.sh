@@ -54,7 +54,7 @@ PRM
   # Assembly throughput: DoFs assembled per second of "assemble tangent",
   # per core.
   awk -v np="$np" -v dofs="$(awk -F, 'NR==2 {print $6}' "$work/out/statistics.csv")" '
-    /\| assemble tangent/ { gsub(/s/, "", $7); calls = $5; t = $7 }
+    /\| assemble tangent/ { calls = $3; t = $4; sub(/s/, "", t) }
     END { printf "%.0f\n", dofs * calls / t / np }' FS='|' "$work/log" | tr -d ' ' >> "$here/results.csv"
   tail -n 1 "$here/results.csv"
 }
