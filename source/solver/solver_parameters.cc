@@ -146,9 +146,12 @@ namespace sulcus
                       "gmres: GMRES with the same AMG. auto: direct below "
                       "the threshold, cg above.");
     prm.declare_entry("Direct solver threshold",
-                      "60000",
+                      "5000",
                       Patterns::Integer(0),
-                      "auto uses the direct solver up to this many DoFs.");
+                      "auto uses the direct solver up to this many DoFs. "
+                      "Measured (doc/benchmarks.md): CG + AMG is as fast at "
+                      "4k DoFs in 2D and 1.7x faster at 44k; in 3D the "
+                      "direct solver is 35x slower already at 10k DoFs.");
     prm.declare_entry("Tolerance",
                       "1e-3",
                       Patterns::Double(0., 1.),

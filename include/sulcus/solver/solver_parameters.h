@@ -61,7 +61,7 @@ namespace sulcus
     parse_parameters(ParameterHandler &prm);
 
     Type         type                  = Type::automatic;
-    unsigned int direct_threshold      = 60000;
+    unsigned int direct_threshold      = 5000;
     double       tolerance             = 1e-3;
     bool         eisenstat_walker      = true;
     unsigned int max_iterations        = 2000;
