@@ -256,12 +256,13 @@ namespace sulcus
         result.min_J    = std::min(result.min_J, determinant(F));
         const auto  &gp = growth_points[cell->active_cell_index() * nq + q];
         const double mu = prm.profile.shear_modulus(gp.distance, h);
-        if (!NeoHookeanGrowth<dim>::evaluate(F,
-                                             growth.growth_tensor(gp),
-                                             mu,
-                                             prm.profile.bulk_ratio * mu,
-                                             with_matrix,
-                                             response))
+        if (!NeoHookeanGrowth<dim>::evaluate(
+              F,
+              growth_tensors[cell->active_cell_index() * nq + q],
+              mu,
+              prm.profile.bulk_ratio * mu,
+              with_matrix,
+              response))
         {
           result.valid = false;
           break;
@@ -343,6 +344,26 @@ namespace sulcus
 
   template <int dim>
   void
+  GrowthProblem<dim>::set_time(const double t)
+  {
+    growth.set_time(t, prm.profile);
+    growth_tensors.resize(growth_points.size());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          const unsigned int k
+            = cell->active_cell_index() * quadrature.size() + q;
+          growth_tensors[k] = growth.growth_tensor(growth_points[k]);
+        }
+    if (manufactured.enabled)
+      compute_body_forces(t);
+  }
+
+
+
+  template <int dim>
+  void
   GrowthProblem<dim>::compute_body_forces(const double t)
   {
     manufactured.set_time(t);
@@ -361,7 +382,7 @@ namespace sulcus
           const double       mu = prm.profile.shear_modulus(gp.distance, h);
           body_forces[k]
             = manufactured.body_force(fe_values.quadrature_point(q),
-                                      growth.growth_tensor(gp),
+                                      growth_tensors[k],
                                       mu,
                                       prm.profile.bulk_ratio * mu);
         }
@@ -375,12 +396,9 @@ namespace sulcus
   GrowthProblem<dim>::solve_step(const double t)
   {
     NewtonResult result;
-    growth.set_time(t, prm.profile);
+    set_time(t);
     if (manufactured.enabled)
-    {
-      compute_body_forces(t);
       apply_manufactured_boundary_values(t);
-    }
 
     Assembly a = assemble(solution, true);
     if (!a.valid)
@@ -771,9 +789,7 @@ namespace sulcus
           << std::endl;
 
     double t = 0.;
-    growth.set_time(0., prm.profile);
-    if (manufactured.enabled)
-      compute_body_forces(0.);
+    set_time(0.);
     const Assembly initial = assemble(solution, false);
     last_energy            = initial.energy;
     last_min_J             = initial.min_J;

@@ -113,6 +113,15 @@ namespace sulcus
     void
     apply_manufactured_boundary_values(double t);
 
+    /**
+     * Move the time-dependent data to time @p t: the growth law, the growth
+     * tensor of every quadrature point (evaluated once per step, not in
+     * every assembly: the rate schedule integrates over τ at each point)
+     * and, with a manufactured solution, its body force.
+     */
+    void
+    set_time(double t);
+
     /** Body force of the manufactured solution at time t, per point. */
     void
     compute_body_forces(double t);
@@ -153,6 +162,8 @@ namespace sulcus
     std::vector<GrowthPoint<dim>> growth_points;
     /** Body force of the manufactured solution at the quadrature points. */
     std::vector<Tensor<1, dim>> body_forces;
+    /** Growth tensor at the quadrature points for the current time. */
+    std::vector<GrowthTensor<dim>> growth_tensors;
 
     double       dt                 = 0.;
     double       dt_older           = 0.;
