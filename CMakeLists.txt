@@ -33,9 +33,16 @@ target_include_directories(sulcus_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(sulcus_lib)
 set_target_properties(sulcus_lib PROPERTIES OUTPUT_NAME sulcus)
 
+find_package(ZLIB REQUIRED)
+target_link_libraries(sulcus_lib ZLIB::ZLIB)
+
 add_executable(sulcus apps/sulcus.cc)
 target_link_libraries(sulcus sulcus_lib)
 deal_ii_setup_target(sulcus)
+
+add_executable(sulcus-morph apps/sulcus_morph.cc)
+target_link_libraries(sulcus-morph sulcus_lib)
+deal_ii_setup_target(sulcus-morph)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,11 +1,10 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/geometry/convex_hull.h>
 #include <sulcus/output/deformed_surface.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polyhedron_3.h>
 #include <CGAL/box_intersection_d.h>
-#include <CGAL/convex_hull_3.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -92,27 +91,7 @@ namespace sulcus
     double
     hull_measure(const std::vector<Point<3>> &points)
     {
-      std::vector<Kernel::Point_3> p;
-      p.reserve(points.size());
-      for (const auto &x : points)
-        p.emplace_back(x[0], x[1], x[2]);
-      CGAL::Polyhedron_3<Kernel> hull;
-      CGAL::convex_hull_3(p.begin(), p.end(), hull);
-      double area = 0.;
-      for (auto f = hull.facets_begin(); f != hull.facets_end(); ++f)
-      {
-        auto        h = f->facet_begin();
-        const auto &a = h->vertex()->point();
-        ++h;
-        // Fan triangulation of each (convex, planar) hull facet.
-        for (; std::next(h) != f->facet_begin(); ++h)
-          area += std::sqrt(
-            CGAL::to_double(Kernel::Triangle_3(a,
-                                               h->vertex()->point(),
-                                               std::next(h)->vertex()->point())
-                              .squared_area()));
-      }
-      return area;
+      return convex_hull_area(points);
     }
   } // namespace
 

@@ -1,0 +1,42 @@
+/**
+ * sulcus-morph: curvature, shape index, histograms and gyrification of
+ * triangle surfaces (MRI reconstructions and sulcus output).
+ *
+ *   sulcus-morph SUBCOMMAND ARGS... [--json]
+ *
+ * Exit codes: 0 done, 2 bad input (one line "sulcus-morph: error: ..."),
+ * 1 internal error.
+ */
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/morph/morph_commands.h>
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+int
+main(int argc, char **argv)
+{
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h")
+  {
+    std::cout << sulcus::morph_usage();
+    return args.empty() ? 2 : 0;
+  }
+  try
+  {
+    return sulcus::run_morph_command(args);
+  }
+  catch (const sulcus::InputError &e)
+  {
+    std::cerr << "sulcus-morph: error: " << e.located_message() << std::endl;
+    return 2;
+  }
+  catch (const std::exception &e)
+  {
+    std::cerr << "sulcus-morph: internal error: " << e.what() << std::endl;
+    return 1;
+  }
+}

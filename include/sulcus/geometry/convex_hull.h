@@ -1,0 +1,34 @@
+#ifndef sulcus_geometry_convex_hull_h
+#define sulcus_geometry_convex_hull_h
+
+#include <deal.II/base/point.h>
+
+#include <array>
+#include <vector>
+
+namespace sulcus
+{
+  /**
+   * The convex hull of a point cloud in 3D as triangles (CGAL's
+   * convex_hull_3, planar facets split into fans). Used for the
+   * gyrification index (surface area over hull area) of simulated and real
+   * brains and for the sulcal depth (distance to the hull).
+   */
+  std::vector<std::array<dealii::Point<3>, 3>>
+  convex_hull_triangles(const std::vector<dealii::Point<3>> &points);
+
+  /** Area of the convex hull of @p points. */
+  double
+  convex_hull_area(const std::vector<dealii::Point<3>> &points);
+
+  /**
+   * Distance from each of @p queries to the boundary of the convex hull
+   * given by @p hull (from convex_hull_triangles), through an AABB tree, so
+   * that a million queries take a fraction of a second.
+   */
+  std::vector<double>
+  distance_to_hull(const std::vector<std::array<dealii::Point<3>, 3>> &hull,
+                   const std::vector<dealii::Point<3>>                &queries);
+} // namespace sulcus
+
+#endif

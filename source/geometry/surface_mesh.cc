@@ -1,0 +1,106 @@
+// read_surface(): read the file and hand it to the reader of the format its
+// extension names. The readers are in surface_readers/.
+
+#include <sulcus/geometry/surface_mesh.h>
+
+#include "surface_readers/reader_tools.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <utility>
+
+namespace sulcus
+{
+  using surface_readers::fail;
+  using surface_readers::to_lower;
+  using surface_readers::Truncated;
+
+  namespace
+  {
+    std::string
+    read_whole_file(const std::string &filename)
+    {
+      const std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(
+        std::fopen(filename.c_str(), "rb"), &std::fclose);
+      if (!f)
+        fail(filename, 0, "cannot open file");
+
+      // Read in one go into a buffer of the file's size (growing a string
+      // for a large file costs more than parsing it); then read on in case
+      // the size was not known or the file grew.
+      std::error_code   error;
+      const std::size_t size = std::filesystem::is_regular_file(filename, error)
+                                 ? static_cast<std::size_t>(
+                                   std::filesystem::file_size(filename, error))
+                                 : 0;
+      std::string       text(error ? 0 : size, '\0');
+      text.resize(std::fread(&text[0], 1, text.size(), f.get()));
+      char        buffer[1 << 16];
+      std::size_t n;
+      while ((n = std::fread(buffer, 1, sizeof(buffer), f.get())) > 0)
+        text.append(buffer, n);
+      if (std::ferror(f.get()))
+        fail(filename, 0, "cannot read file");
+      return text;
+    }
+
+
+
+    /** The extension of @p filename in lower case, with its dot; empty if none.
+     */
+    std::string
+    extension(const std::string &filename)
+    {
+      const std::size_t slash = filename.find_last_of('/');
+      const std::size_t dot   = filename.find_last_of('.');
+      if (dot == std::string::npos
+          || (slash != std::string::npos && dot < slash))
+        return "";
+      return to_lower(filename.substr(dot));
+    }
+  } // namespace
+
+
+
+  SurfaceMesh
+  read_surface(const std::string &filename)
+  {
+    using Reader = SurfaceMesh (*)(const std::string &, const std::string &);
+    static const std::pair<const char *, Reader> readers[]
+      = {{".off", &surface_readers::read_off},
+         {".ply", &surface_readers::read_ply},
+         {".stl", &surface_readers::read_stl},
+         {".obj", &surface_readers::read_obj},
+         {".vtk", &surface_readers::read_vtk},
+         {".vtu", &surface_readers::read_vtu}};
+
+    const std::string ext    = extension(filename);
+    Reader            reader = nullptr;
+    for (const auto &r : readers)
+      if (ext == r.first)
+        reader = r.second;
+    if (reader == nullptr)
+      fail(
+        filename,
+        0,
+        (ext.empty() ? std::string(
+           "the file name has no extension, so the surface format is unknown")
+                     : "unknown surface format '" + ext + "'")
+          + " (known: .off .ply .stl .obj .vtk .vtu)");
+
+    const std::string text = read_whole_file(filename);
+    if (text.empty())
+      fail(filename, 0, "the file is empty");
+    try
+    {
+      return reader(filename, text);
+    }
+    catch (const Truncated &t)
+    {
+      fail(filename, t.line, "unexpected end of file");
+    }
+  }
+} // namespace sulcus

@@ -1,0 +1,563 @@
+// The reader of VTU (VTK XML UnstructuredGrid) surfaces: ASCII or base64
+// inline data, zlib-compressed or not.
+
+#include "reader_tools.h"
+
+#include <zlib.h>
+
+#include <array>
+#include <limits>
+#include <map>
+#include <type_traits>
+
+namespace sulcus
+{
+  namespace surface_readers
+  {
+    namespace
+    {
+      bool
+      parse_vtk_type(const std::string &name, Scalar &type)
+      {
+        static const std::pair<const char *, Scalar> table[]
+          = {{"Int8", Scalar::int8},
+             {"UInt8", Scalar::uint8},
+             {"Int16", Scalar::int16},
+             {"UInt16", Scalar::uint16},
+             {"Int32", Scalar::int32},
+             {"UInt32", Scalar::uint32},
+             {"Int64", Scalar::int64},
+             {"UInt64", Scalar::uint64},
+             {"Float32", Scalar::float32},
+             {"Float64", Scalar::float64}};
+        return find_scalar(table, name, type);
+      }
+
+
+
+      unsigned int
+      line_of(const std::string &text, const std::size_t position)
+      {
+        const std::size_t end = std::min(position, text.size());
+        return 1
+               + static_cast<unsigned int>(
+                 std::count(text.begin(), text.begin() + end, '\n'));
+      }
+
+
+
+      /** An XML start tag; only as much XML as VTK writes. */
+      struct XmlTag
+      {
+        std::size_t                        begin   = std::string::npos; ///< '<'
+        std::size_t                        content = 0; ///< after '>'
+        bool                               self_closing = false;
+        std::map<std::string, std::string> attributes;
+
+        bool
+        found() const
+        {
+          return begin != std::string::npos;
+        }
+
+        std::string
+        attribute(const std::string &name,
+                  const std::string &fallback = "") const
+        {
+          const auto a = attributes.find(name);
+          return a == attributes.end() ? fallback : a->second;
+        }
+      };
+
+
+
+      /** The first tag <@p name ...> in [@p from, @p to), not found if none. */
+      XmlTag
+      find_tag(const std::string &file,
+               const std::string &text,
+               const std::string &name,
+               const std::size_t  from,
+               const std::size_t  to = std::string::npos)
+      {
+        XmlTag      tag;
+        std::size_t p = from;
+        for (;;)
+        {
+          p = text.find("<" + name, p);
+          if (p == std::string::npos || p >= to)
+            return tag;
+          const std::size_t after = p + 1 + name.size();
+          if (after < text.size()
+              && (std::isspace(static_cast<unsigned char>(text[after]))
+                  || text[after] == '>' || text[after] == '/'))
+            break;
+          p = after;
+        }
+
+        tag.begin         = p;
+        std::size_t i     = p + 1 + name.size();
+        const auto  error = [&]()
+        { fail(file, line_of(text, p), "malformed XML tag <" + name + ">"); };
+        for (;;)
+        {
+          while (i < text.size()
+                 && std::isspace(static_cast<unsigned char>(text[i])))
+            ++i;
+          if (i >= text.size())
+            error();
+          if (text[i] == '>' || text.compare(i, 2, "/>") == 0)
+          {
+            tag.self_closing = text[i] == '/';
+            tag.content      = i + (tag.self_closing ? 2 : 1);
+            return tag;
+          }
+          const std::size_t name_begin = i;
+          while (i < text.size() && text[i] != '=' && text[i] != '>'
+                 && !std::isspace(static_cast<unsigned char>(text[i])))
+            ++i;
+          const std::string attribute = text.substr(name_begin, i - name_begin);
+          while (i < text.size()
+                 && std::isspace(static_cast<unsigned char>(text[i])))
+            ++i;
+          if (i >= text.size() || text[i] != '=')
+            error();
+          ++i;
+          while (i < text.size()
+                 && std::isspace(static_cast<unsigned char>(text[i])))
+            ++i;
+          if (i >= text.size() || (text[i] != '"' && text[i] != '\''))
+            error();
+          const std::size_t close = text.find(text[i], i + 1);
+          if (close == std::string::npos)
+            error();
+          tag.attributes[attribute] = text.substr(i + 1, close - i - 1);
+          i                         = close + 1;
+        }
+      }
+
+
+
+      /** How the binary DataArrays of a file are encoded (VTKFile attributes).
+       */
+      struct VtuEncoding
+      {
+        Scalar header_type = Scalar::uint32;
+        bool   swap        = false;
+        bool   compressed  = false;
+      };
+
+
+
+      VtuEncoding
+      vtu_encoding(const std::string &file,
+                   const std::string &text,
+                   const XmlTag      &root)
+      {
+        const unsigned int line = line_of(text, root.begin);
+        VtuEncoding        e;
+
+        const std::string header_type = root.attribute("header_type", "UInt32");
+        if (header_type == "UInt64")
+          e.header_type = Scalar::uint64;
+        else if (header_type != "UInt32")
+          fail(file,
+               line,
+               "header_type '" + header_type
+                 + "' is not supported (UInt32 or UInt64)");
+
+        const std::string order = root.attribute("byte_order", "LittleEndian");
+        if (order != "LittleEndian" && order != "BigEndian")
+          fail(file,
+               line,
+               "unknown byte_order '" + order
+                 + "' (LittleEndian or BigEndian)");
+        e.swap = (order == "LittleEndian") != host_is_little_endian();
+
+        const std::string compressor = root.attribute("compressor");
+        if (compressor == "vtkZLibDataCompressor")
+          e.compressed = true;
+        else if (!compressor.empty())
+          fail(file,
+               line,
+               "compressor '" + compressor
+                 + "' is not supported (only vtkZLibDataCompressor)");
+        return e;
+      }
+
+
+
+      /**
+       * Decode base64, skipping whitespace. Padding ('=') ends a stream and
+       * the next character starts a new one: VTK writes the header of a
+       * binary DataArray and its data as separate base64 streams one after
+       * the other (deal.II and ParaView do), or as one; read this way, both
+       * give the same bytes. Returns false on a character that is not base64.
+       */
+      bool
+      decode_base64(const char *begin, const char *end, std::string &bytes)
+      {
+        static const std::array<signed char, 256> table = []()
+        {
+          std::array<signed char, 256> t{};
+          t.fill(-1);
+          const char *alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrs"
+                                 "tuvwxyz0123456789+/";
+          for (int i = 0; i < 64; ++i)
+            t[static_cast<unsigned char>(alphabet[i])]
+              = static_cast<signed char>(i);
+          return t;
+        }();
+
+        bytes.clear();
+        bytes.reserve((end - begin) / 4 * 3 + 3);
+        std::uint32_t buffer = 0;
+        int           bits   = 0;
+        for (const char *p = begin; p < end; ++p)
+        {
+          const unsigned char c = static_cast<unsigned char>(*p);
+          if (std::isspace(c))
+            continue;
+          if (c == '=')
+          {
+            buffer = 0;
+            bits   = 0;
+            continue;
+          }
+          if (table[c] < 0)
+            return false;
+          buffer = (buffer << 6) | static_cast<std::uint32_t>(table[c]);
+          bits += 6;
+          if (bits >= 8)
+          {
+            bits -= 8;
+            bytes.push_back(static_cast<char>((buffer >> bits) & 0xFF));
+          }
+        }
+        return true;
+      }
+
+
+
+      /**
+       * The raw bytes of a format="binary" DataArray. Uncompressed: header
+       * [nbytes], then the data. zlib: header [nblocks, block size, size of
+       * the last block (0: full), compressed size of each block], then the
+       * compressed blocks.
+       */
+      std::string
+      decode_vtu_binary(const std::string &file,
+                        const unsigned int line,
+                        const std::string &array,
+                        const char        *begin,
+                        const char        *end,
+                        const VtuEncoding &e)
+      {
+        std::string bytes;
+        if (!decode_base64(begin, end, bytes))
+          fail(file,
+               line,
+               "DataArray '" + array
+                 + "' contains a character that is not base64");
+
+        const std::size_t word_size = size_of(e.header_type);
+        const auto        word      = [&](const std::size_t i) -> std::uint64_t
+        {
+          if ((i + 1) * word_size > bytes.size())
+            fail(file,
+                 line,
+                 "DataArray '" + array
+                   + "' is truncated (its header is incomplete)");
+          return read_scalar<std::uint64_t>(bytes.data() + i * word_size,
+                                            e.header_type,
+                                            e.swap);
+        };
+
+        if (!e.compressed)
+        {
+          const std::uint64_t n_bytes = word(0);
+          if (n_bytes > bytes.size() - word_size)
+            fail(file,
+                 line,
+                 "DataArray '" + array + "' is truncated: its header gives "
+                   + std::to_string(n_bytes) + " bytes, the data has "
+                   + std::to_string(bytes.size() - word_size));
+          return bytes.substr(word_size, n_bytes);
+        }
+
+        const std::uint64_t n_blocks = word(0);
+        if (n_blocks > bytes.size())
+          fail(file,
+               line,
+               "DataArray '" + array + "' has a corrupt compression header");
+        const std::uint64_t block_size = word(1);
+        const std::uint64_t last_size  = word(2);
+        std::size_t         position   = (3 + n_blocks) * word_size;
+        if (position > bytes.size())
+          fail(file,
+               line,
+               "DataArray '" + array
+                 + "' is truncated (its header is incomplete)");
+        // zlib cannot expand by more than about 1032:1; a larger claim is a
+        // corrupt header, not a reason to allocate.
+        const std::uint64_t total
+          = n_blocks == 0 ? 0
+                          : (n_blocks - 1) * block_size
+                              + (last_size ? last_size : block_size);
+        if (total / 1100 > bytes.size())
+          fail(file,
+               line,
+               "DataArray '" + array + "' has a corrupt compression header");
+
+        std::string data(total, '\0');
+        std::size_t filled = 0;
+        for (std::uint64_t b = 0; b < n_blocks; ++b)
+        {
+          const std::uint64_t compressed = word(3 + b);
+          const std::uint64_t size
+            = (b + 1 == n_blocks && last_size) ? last_size : block_size;
+          if (compressed > bytes.size() - position)
+            fail(file,
+                 line,
+                 "DataArray '" + array + "' is truncated (compressed block "
+                   + std::to_string(b) + ")");
+          uLongf    length = static_cast<uLongf>(size);
+          const int status
+            = uncompress(reinterpret_cast<Bytef *>(&data[filled]),
+                         &length,
+                         reinterpret_cast<const Bytef *>(bytes.data()
+                                                         + position),
+                         static_cast<uLong>(compressed));
+          if (status != Z_OK || length != size)
+            fail(file,
+                 line,
+                 "DataArray '" + array + "': block " + std::to_string(b)
+                   + " does not decompress (zlib error "
+                   + std::to_string(status) + ")");
+          position += compressed;
+          filled += size;
+        }
+        return data;
+      }
+
+
+
+      constexpr std::size_t any_count = std::numeric_limits<std::size_t>::max();
+
+      /**
+       * The values of the DataArray @p tag as @p T; @p expected of them, or
+       * any number if any_count.
+       */
+      template <typename T>
+      std::vector<T>
+      read_data_array(const std::string &file,
+                      const std::string &text,
+                      const XmlTag      &tag,
+                      const VtuEncoding &encoding,
+                      const std::size_t  expected)
+      {
+        const unsigned int line = line_of(text, tag.begin);
+        const std::string  name = tag.attribute("Name", "Points");
+        const std::string  what = "DataArray '" + name + "'";
+
+        Scalar type;
+        if (!parse_vtk_type(tag.attribute("type"), type))
+          fail(file,
+               line,
+               what + " has unknown type '" + tag.attribute("type") + "'");
+        if (std::is_integral<T>::value && !is_integer(type))
+          fail(file,
+               line,
+               what + " must have an integer type, not "
+                 + tag.attribute("type"));
+
+        std::size_t end = tag.content;
+        if (!tag.self_closing)
+        {
+          end = text.find("</DataArray>", tag.content);
+          if (end == std::string::npos)
+            fail(file, line, what + " has no </DataArray>");
+        }
+
+        std::vector<T>    values;
+        const std::string format = tag.attribute("format", "ascii");
+        if (format == "ascii")
+        {
+          Tokenizer in(file,
+                       text.data() + tag.content,
+                       text.data() + end,
+                       line_of(text, tag.content));
+          while (!in.at_end())
+          {
+            if (values.size() == expected)
+              fail(file,
+                   in.line(),
+                   what + " has more than " + std::to_string(expected)
+                     + " values");
+            values.push_back(is_integer(type)
+                               ? static_cast<T>(in.integer("an integer"))
+                               : static_cast<T>(in.number("a number")));
+          }
+        }
+        else if (format == "binary")
+        {
+          const std::string bytes = decode_vtu_binary(file,
+                                                      line,
+                                                      name,
+                                                      text.data() + tag.content,
+                                                      text.data() + end,
+                                                      encoding);
+          const std::size_t size  = size_of(type);
+          if (bytes.size() % size != 0)
+            fail(file,
+                 line,
+                 what + " has " + std::to_string(bytes.size())
+                   + " bytes, not a multiple of " + std::to_string(size));
+          values.resize(bytes.size() / size);
+          for (std::size_t i = 0; i < values.size(); ++i)
+            values[i]
+              = read_scalar<T>(bytes.data() + i * size, type, encoding.swap);
+        }
+        else if (format == "appended")
+          fail(
+            file,
+            line,
+            what
+              + " has format=\"appended\", which is not supported; write the "
+                "file with inline "
+                "data (ParaView: data mode Ascii or Binary)");
+        else
+          fail(file,
+               line,
+               what + " has unknown format '" + format + "' (ascii or binary)");
+
+        if (expected != any_count && values.size() != expected)
+          fail(file,
+               line,
+               what + " has " + std::to_string(values.size())
+                 + " values, expected " + std::to_string(expected));
+        return values;
+      }
+
+
+
+      std::size_t
+      count_attribute(const std::string &file,
+                      const std::string &text,
+                      const XmlTag      &tag,
+                      const char        *name)
+      {
+        const std::string value = tag.attribute(name);
+        std::size_t       n     = 0;
+        const auto        r
+          = std::from_chars(value.data(), value.data() + value.size(), n);
+        if (value.empty() || r.ec != std::errc()
+            || r.ptr != value.data() + value.size())
+          fail(file,
+               line_of(text, tag.begin),
+               std::string("<Piece> needs a non-negative integer ") + name
+                 + ", found '" + value + "'");
+        return n;
+      }
+
+
+
+      /** The tag <@p name> inside [from, to), which must be there. */
+      XmlTag
+      require_tag(const std::string &file,
+                  const std::string &text,
+                  const std::string &name,
+                  const std::size_t  from,
+                  const std::size_t  to,
+                  const unsigned int line)
+      {
+        const XmlTag tag = find_tag(file, text, name, from, to);
+        if (!tag.found())
+          fail(file, line, "no <" + name + "> in the <Piece>");
+        return tag;
+      }
+    } // namespace
+
+
+
+    SurfaceMesh
+    read_vtu(const std::string &file, const std::string &text)
+    {
+      const XmlTag root = find_tag(file, text, "VTKFile", 0);
+      if (!root.found())
+        fail(file, 0, "not a VTK XML file: no <VTKFile> tag");
+      if (root.attribute("type") != "UnstructuredGrid")
+        fail(file,
+             line_of(text, root.begin),
+             "VTKFile type '" + root.attribute("type")
+               + "' is not supported; a .vtu file holds an UnstructuredGrid");
+      const VtuEncoding encoding = vtu_encoding(file, text, root);
+      if (text.find("<AppendedData", root.content) != std::string::npos)
+        fail(file,
+             line_of(text, text.find("<AppendedData")),
+             "appended data is not supported; write the file with inline data "
+             "(ParaView: data mode Ascii or Binary)");
+
+      const XmlTag piece = find_tag(file, text, "Piece", root.content);
+      if (!piece.found())
+        fail(file, 0, "no <Piece> in the file");
+      const unsigned int piece_line = line_of(text, piece.begin);
+      const XmlTag second_piece = find_tag(file, text, "Piece", piece.content);
+      if (second_piece.found())
+        fail(file,
+             line_of(text, second_piece.begin),
+             "more than one <Piece> is not supported");
+      const std::size_t n_points
+        = count_attribute(file, text, piece, "NumberOfPoints");
+      const std::size_t n_cells
+        = count_attribute(file, text, piece, "NumberOfCells");
+      const std::size_t piece_end = text.find("</Piece>", piece.content);
+
+      // Points
+      const XmlTag points = require_tag(
+        file, text, "Points", piece.content, piece_end, piece_line);
+      const XmlTag xyz_tag = require_tag(file,
+                                         text,
+                                         "DataArray",
+                                         points.content,
+                                         text.find("</Points>", points.content),
+                                         line_of(text, points.begin));
+      if (xyz_tag.attribute("NumberOfComponents", "1") != "3")
+        fail(file,
+             line_of(text, xyz_tag.begin),
+             "the Points DataArray must have NumberOfComponents=\"3\"");
+      const std::vector<double> xyz
+        = read_data_array<double>(file, text, xyz_tag, encoding, 3 * n_points);
+      MeshBuilder out(file, "cell");
+      for (std::size_t i = 0; i < n_points; ++i)
+        out.add_vertex(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], 0);
+
+      // Cells: the arrays by their names
+      const XmlTag cells_tag = require_tag(
+        file, text, "Cells", piece.content, piece_end, piece_line);
+      const std::size_t cells_end = text.find("</Cells>", cells_tag.content);
+      std::map<std::string, XmlTag> arrays;
+      for (XmlTag a
+           = find_tag(file, text, "DataArray", cells_tag.content, cells_end);
+           a.found();
+           a = find_tag(file, text, "DataArray", a.content, cells_end))
+        arrays[a.attribute("Name")] = a;
+      for (const char *name : {"connectivity", "offsets", "types"})
+        if (arrays.count(name) == 0)
+          fail(file,
+               line_of(text, cells_tag.begin),
+               std::string("<Cells> has no DataArray Name=\"") + name + "\"");
+
+      CellArrays c;
+      c.connectivity = read_data_array<long long>(
+        file, text, arrays["connectivity"], encoding, any_count);
+      const std::vector<long long> ends = read_data_array<long long>(
+        file, text, arrays["offsets"], encoding, n_cells);
+      const std::vector<long long> types = read_data_array<long long>(
+        file, text, arrays["types"], encoding, n_cells);
+      c.offsets.insert(c.offsets.end(), ends.begin(), ends.end());
+      check_offsets(file, line_of(text, arrays["offsets"].begin), c);
+      add_cells(out, c, &types);
+      return out.finish();
+    }
+  } // namespace surface_readers
+} // namespace sulcus

@@ -1,0 +1,221 @@
+#include <sulcus/base/input_error.h>
+#include <sulcus/geometry/convex_hull.h>
+#include <sulcus/morph/surface_statistics.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace sulcus
+{
+  RescaleClip
+  RescaleClip::parse(const std::string &text)
+  {
+    RescaleClip c;
+    if (text == "none")
+    {
+      c.kind = Kind::none;
+      return c;
+    }
+    const auto        colon = text.find(':');
+    const std::string kind  = text.substr(0, colon);
+    char             *end   = nullptr;
+    const std::string number
+      = (colon == std::string::npos) ? "" : text.substr(colon + 1);
+    c.value              = std::strtod(number.c_str(), &end);
+    const bool number_ok = !number.empty() && *end == '\0'
+                           && std::isfinite(c.value) && c.value > 0;
+    if (kind == "sigma" && number_ok)
+      c.kind = Kind::sigma;
+    else if (kind == "percentile" && number_ok && c.value < 50)
+      c.kind = Kind::percentile;
+    else
+      throw InputError("<command line>",
+                       0,
+                       "bad clipping '" + text
+                         + "' (use none, sigma:K with K > 0, or "
+                           "percentile:P with 0 < P < 50)");
+    return c;
+  }
+
+
+
+  std::string
+  RescaleClip::to_string() const
+  {
+    std::ostringstream s;
+    if (kind == Kind::none)
+      return "none";
+    s << (kind == Kind::sigma ? "sigma:" : "percentile:") << value;
+    return s.str();
+  }
+
+
+
+  std::vector<double>
+  rescaled_mean_curvature(const std::vector<double> &mean,
+                          const RescaleClip         &clip)
+  {
+    double lo = *std::min_element(mean.begin(), mean.end());
+    double hi = *std::max_element(mean.begin(), mean.end());
+    if (clip.kind == RescaleClip::Kind::sigma)
+    {
+      const double m
+        = std::accumulate(mean.begin(), mean.end(), 0.) / mean.size();
+      double var = 0;
+      for (const double h : mean)
+        var += (h - m) * (h - m);
+      const double sigma = std::sqrt(var / mean.size());
+      lo                 = std::max(lo, m - clip.value * sigma);
+      hi                 = std::min(hi, m + clip.value * sigma);
+    }
+    else if (clip.kind == RescaleClip::Kind::percentile)
+    {
+      lo = quantile(mean, clip.value / 100.);
+      hi = quantile(mean, 1 - clip.value / 100.);
+    }
+    std::vector<double> r(mean.size(), 0.);
+    if (!(hi > lo))
+      return r; // constant H (a sphere): no spread to rescale
+    for (std::size_t i = 0; i < mean.size(); ++i)
+      r[i] = 2 * (std::clamp(mean[i], lo, hi) - lo) / (hi - lo) - 1;
+    return r;
+  }
+
+
+
+  double
+  Histogram::mode() const
+  {
+    const unsigned int i
+      = std::max_element(count.begin(), count.end()) - count.begin();
+    return 0.5 * (bin_lo(i) + bin_hi(i));
+  }
+
+
+
+  std::vector<double>
+  Histogram::peaks(const unsigned int n, const unsigned int half_width) const
+  {
+    const int           m = count.size(), w = half_width;
+    std::vector<double> smooth(m, 0.);
+    for (int i = 0; i < m; ++i)
+      for (int j = std::max(0, i - w); j <= std::min(m - 1, i + w); ++j)
+        smooth[i] += count[j];
+    std::vector<std::pair<double, int>> maxima;
+    for (int i = 0; i < m; ++i)
+    {
+      bool top = smooth[i] > 0;
+      for (int j = std::max(0, i - w); top && j <= std::min(m - 1, i + w); ++j)
+        if (smooth[j] > smooth[i] || (smooth[j] == smooth[i] && j < i))
+          top = false;
+      if (top)
+        maxima.emplace_back(-smooth[i], i);
+    }
+    std::sort(maxima.begin(), maxima.end());
+    std::vector<double> centres;
+    for (unsigned int k = 0; k < std::min<std::size_t>(n, maxima.size()); ++k)
+      centres.push_back(
+        0.5 * (bin_lo(maxima[k].second) + bin_hi(maxima[k].second)));
+    return centres;
+  }
+
+
+
+  Histogram
+  make_histogram(const std::vector<double> &values,
+                 const std::vector<double> &weights,
+                 const double               lo,
+                 const double               hi,
+                 const unsigned int         bins)
+  {
+    Histogram h{lo, hi, std::vector<double>(bins, 0.), {}};
+    double    total = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      const double w = weights.empty() ? 1. : weights[i];
+      const int    b
+        = std::clamp<int>(std::floor((values[i] - lo) / (hi - lo) * bins),
+                          0,
+                          int(bins) - 1);
+      h.count[b] += w;
+      total += w;
+    }
+    h.probability = h.count;
+    for (auto &p : h.probability)
+      p = (total > 0) ? p / total : 0.;
+    return h;
+  }
+
+
+
+  ShapeClassFractions
+  shape_class_fractions(const std::vector<double> &si,
+                        const std::vector<double> &weights,
+                        const double               band)
+  {
+    ShapeClassFractions c;
+    double              total = 0;
+    for (std::size_t i = 0; i < si.size(); ++i)
+    {
+      const double w = weights.empty() ? 1. : weights[i];
+      total += w;
+      const double s = si[i];
+      if (s < -0.5)
+        c.sulcal_pit += w;
+      else if (s < -band)
+        c.sulcal_saddle += w;
+      else if (s <= band)
+        c.saddle += w;
+      else if (s <= 0.5)
+        c.gyral_saddle += w;
+      else
+        c.gyral_node += w;
+    }
+    for (double *f : {&c.sulcal_pit,
+                      &c.sulcal_saddle,
+                      &c.saddle,
+                      &c.gyral_saddle,
+                      &c.gyral_node})
+      *f /= total;
+    return c;
+  }
+
+
+
+  double
+  quantile(std::vector<double> values, const double q)
+  {
+    const std::size_t k
+      = std::min(values.size() - 1, std::size_t(q * (values.size() - 1) + 0.5));
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    return values[k];
+  }
+
+
+
+  GlobalMeasures
+  global_measures(const TriangleMesh &mesh)
+  {
+    GlobalMeasures g;
+    g.area           = mesh.area();
+    g.volume         = mesh.closed() ? mesh.volume() : 0.;
+    auto       start = std::chrono::steady_clock::now();
+    const auto hull  = convex_hull_triangles(mesh.vertices());
+    g.hull_seconds
+      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+    start = std::chrono::steady_clock::now();
+    for (const auto &t : hull)
+      g.hull_area
+        += 0.5 * dealii::cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
+    g.gyrification_index = g.area / g.hull_area;
+    g.sulcal_depth       = distance_to_hull(hull, mesh.vertices());
+    g.depth_seconds
+      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+    return g;
+  }
+} // namespace sulcus

@@ -1,0 +1,619 @@
+#include <sulcus/base/input_error.h>
+#include <sulcus/morph/triangle_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+
+namespace sulcus
+{
+  namespace
+  {
+    /** An edge of a face, a -> b in the face's orientation. */
+    struct HalfEdge
+    {
+      unsigned int lo, hi, face;
+      bool         forward; // a == lo
+    };
+
+    /**
+     * The half-edges of @p faces sorted so that those of one edge are
+     * contiguous; one call serves cleaning, orientation and adjacency.
+     */
+    std::vector<HalfEdge>
+    sorted_half_edges(const std::vector<std::array<unsigned int, 3>> &faces)
+    {
+      // Counting sort by the lower vertex, then a small sort of each bucket
+      // by the higher one: linear in practice, several times faster than
+      // one comparison sort of all half-edges on million-face meshes.
+      unsigned int n_vertices = 0;
+      for (const auto &t : faces)
+        n_vertices = std::max({n_vertices, t[0] + 1, t[1] + 1, t[2] + 1});
+      std::vector<unsigned int> start(n_vertices + 1, 0);
+      for (const auto &t : faces)
+        for (unsigned int e = 0; e < 3; ++e)
+          ++start[std::min(t[e], t[(e + 1) % 3]) + 1];
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        start[v + 1] += start[v];
+      std::vector<HalfEdge>     h(3 * faces.size());
+      std::vector<unsigned int> fill(start.begin(), start.end() - 1);
+      for (unsigned int f = 0; f < faces.size(); ++f)
+        for (unsigned int e = 0; e < 3; ++e)
+        {
+          const unsigned int a = faces[f][e], b = faces[f][(e + 1) % 3];
+          h[fill[std::min(a, b)]++]
+            = {std::min(a, b), std::max(a, b), f, a < b};
+        }
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        std::sort(h.begin() + start[v],
+                  h.begin() + start[v + 1],
+                  [](const HalfEdge &x, const HalfEdge &y)
+                  { return x.hi < y.hi; });
+      return h;
+    }
+
+    /** Calls @p f(begin, end) for each group of half-edges of one edge. */
+    template <typename Function>
+    void
+    for_each_edge(const std::vector<HalfEdge> &h, const Function &f)
+    {
+      for (std::size_t i = 0; i < h.size();)
+      {
+        std::size_t j = i + 1;
+        while (j < h.size() && h[j].lo == h[i].lo && h[j].hi == h[i].hi)
+          ++j;
+        f(i, j);
+        i = j;
+      }
+    }
+
+    /** Union-find with path halving. */
+    struct DisjointSets
+    {
+      explicit DisjointSets(const unsigned int n)
+          : parent(n)
+      {
+        std::iota(parent.begin(), parent.end(), 0u);
+      }
+
+      unsigned int
+      find(unsigned int i)
+      {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      }
+
+      void
+      join(const unsigned int i, const unsigned int j)
+      {
+        parent[find(i)] = find(j);
+      }
+
+      std::vector<unsigned int> parent;
+    };
+
+    double
+    triangle_area(const std::vector<dealii::Point<3>> &p,
+                  const std::array<unsigned int, 3>   &f)
+    {
+      return 0.5
+             * dealii::cross_product_3d(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]])
+                 .norm();
+    }
+  } // namespace
+
+
+
+  std::vector<std::string>
+  MeshRepairReport::warnings() const
+  {
+    std::vector<std::string> w;
+    const auto               add = [&](const unsigned int n, const char *what)
+    {
+      if (n > 0)
+        w.push_back(std::to_string(n) + " " + what);
+    };
+    add(degenerate_faces, "degenerate faces (a repeated vertex) dropped");
+    add(duplicate_faces, "duplicate faces dropped");
+    if (non_manifold_edges > 0)
+      w.push_back(std::to_string(non_manifold_edges)
+                  + " non-manifold edges repaired by dropping "
+                  + std::to_string(non_manifold_faces) + " faces");
+    if (dropped_components > 0)
+      w.push_back(std::to_string(dropped_components)
+                  + " small components dropped ("
+                  + std::to_string(dropped_component_faces) + " faces)");
+    add(unused_vertices, "vertices not used by any face dropped");
+    add(flipped_faces, "faces flipped to orient the surface outwards");
+    return w;
+  }
+
+
+
+  TriangleMesh::TriangleMesh(const SurfaceMesh &surface,
+                             const std::string &source)
+      : TriangleMesh(surface, source, Options())
+  {
+  }
+
+
+
+  TriangleMesh::TriangleMesh(const SurfaceMesh &surface,
+                             const std::string &source,
+                             const Options     &options)
+      : source_name(source)
+      , n_input(surface.vertices.size())
+  {
+    clean(surface, options);
+    orient();
+    build_adjacency();
+  }
+
+
+
+  void
+  TriangleMesh::clean(const SurfaceMesh &surface, const Options &options)
+  {
+    if (surface.triangles.empty())
+      throw InputError(source_name, 0, "no faces");
+    for (unsigned int v = 0; v < surface.vertices.size(); ++v)
+      for (unsigned int d = 0; d < 3; ++d)
+        if (!std::isfinite(surface.vertices[v][d]))
+          throw InputError(source_name,
+                           0,
+                           "vertex " + std::to_string(v)
+                             + " has a non-finite coordinate");
+
+    // Degenerate and duplicate triangles.
+    std::vector<std::array<unsigned int, 3>> kept;
+    kept.reserve(surface.triangles.size());
+    for (const auto &t : surface.triangles)
+    {
+      for (const unsigned int v : t)
+        if (v >= surface.vertices.size())
+          throw InputError(source_name,
+                           0,
+                           "a face refers to vertex " + std::to_string(v)
+                             + ", but there are "
+                             + std::to_string(surface.vertices.size())
+                             + " vertices");
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        ++report.degenerate_faces;
+      else
+        kept.push_back(t);
+    }
+    {
+      std::vector<std::pair<std::array<unsigned int, 3>, unsigned int>> key;
+      key.reserve(kept.size());
+      for (unsigned int f = 0; f < kept.size(); ++f)
+      {
+        auto k = kept[f];
+        std::sort(k.begin(), k.end());
+        key.emplace_back(k, f);
+      }
+      std::sort(key.begin(), key.end());
+      std::vector<char> drop(kept.size(), 0);
+      for (unsigned int i = 1; i < key.size(); ++i)
+        if (key[i].first == key[i - 1].first)
+          drop[key[i].second] = 1;
+      std::vector<std::array<unsigned int, 3>> unique;
+      for (unsigned int f = 0; f < kept.size(); ++f)
+        if (!drop[f])
+          unique.push_back(kept[f]);
+      report.duplicate_faces = kept.size() - unique.size();
+      kept.swap(unique);
+    }
+
+    // Non-manifold edges: refuse, or keep the two largest faces.
+    {
+      const auto        h = sorted_half_edges(kept);
+      std::vector<char> drop(kept.size(), 0);
+      for_each_edge(
+        h,
+        [&](const std::size_t b, const std::size_t e)
+        {
+          if (e - b <= 2)
+            return;
+          if (!options.repair_non_manifold)
+          {
+            unsigned int n_bad = 0;
+            for_each_edge(h,
+                          [&](const std::size_t b2, const std::size_t e2)
+                          { n_bad += (e2 - b2 > 2); });
+            throw InputError(
+              source_name,
+              0,
+              "the edge between vertices " + std::to_string(h[b].lo) + " and "
+                + std::to_string(h[b].hi) + " is shared by "
+                + std::to_string(e - b)
+                + " faces, so the surface is not a manifold there ("
+                + std::to_string(n_bad)
+                + " such edges); use --repair to drop the extra faces");
+          }
+          ++report.non_manifold_edges;
+          std::vector<std::pair<double, unsigned int>> by_area;
+          for (std::size_t i = b; i < e; ++i)
+            by_area.emplace_back(-triangle_area(surface.vertices,
+                                                kept[h[i].face]),
+                                 h[i].face);
+          std::sort(by_area.begin(), by_area.end());
+          for (std::size_t i = 2; i < by_area.size(); ++i)
+            drop[by_area[i].second] = 1;
+        });
+      std::vector<std::array<unsigned int, 3>> manifold;
+      for (unsigned int f = 0; f < kept.size(); ++f)
+        if (!drop[f])
+          manifold.push_back(kept[f]);
+      report.non_manifold_faces = kept.size() - manifold.size();
+      kept.swap(manifold);
+    }
+    if (kept.empty())
+      throw InputError(source_name,
+                       0,
+                       "no faces left after removing "
+                       "degenerate and duplicate faces");
+
+    // Small components (connected through edges).
+    {
+      const auto   h = sorted_half_edges(kept);
+      DisjointSets sets(kept.size());
+      for_each_edge(h,
+                    [&](const std::size_t b, const std::size_t e)
+                    {
+                      for (std::size_t i = b + 1; i < e; ++i)
+                        sets.join(h[b].face, h[i].face);
+                    });
+      std::vector<unsigned int> size(kept.size(), 0);
+      for (unsigned int f = 0; f < kept.size(); ++f)
+        ++size[sets.find(f)];
+      const unsigned int largest = *std::max_element(size.begin(), size.end());
+      std::vector<std::array<unsigned int, 3>> big;
+      for (unsigned int f = 0; f < kept.size(); ++f)
+      {
+        const unsigned int root = sets.find(f);
+        if (size[root] >= options.min_component_fraction * largest)
+          big.push_back(kept[f]);
+        else
+        {
+          ++report.dropped_component_faces;
+          if (root == f)
+            ++report.dropped_components;
+        }
+      }
+      kept.swap(big);
+    }
+
+    // Renumber the vertices that are used.
+    std::vector<unsigned int> new_number(surface.vertices.size(),
+                                         dealii::numbers::invalid_unsigned_int);
+    for (auto &t : kept)
+      for (auto &v : t)
+      {
+        if (new_number[v] == dealii::numbers::invalid_unsigned_int)
+        {
+          new_number[v] = 0; // mark used; numbered below in input order
+        }
+      }
+    for (unsigned int v = 0; v < surface.vertices.size(); ++v)
+      if (new_number[v] != dealii::numbers::invalid_unsigned_int)
+      {
+        new_number[v] = points.size();
+        points.push_back(surface.vertices[v]);
+        input_numbers.push_back(v);
+      }
+    report.unused_vertices = surface.vertices.size() - points.size();
+    for (auto &t : kept)
+      for (auto &v : t)
+        v = new_number[v];
+    faces.swap(kept);
+  }
+
+
+
+  void
+  TriangleMesh::orient()
+  {
+    // Propagate one orientation across each edge-connected piece: two faces
+    // sharing an edge agree when they run through it in opposite directions.
+    const auto                h = sorted_half_edges(faces);
+    std::vector<char>         flip(faces.size(), 0), seen(faces.size(), 0);
+    std::vector<unsigned int> adjacency_start(faces.size() + 1, 0);
+    std::vector<std::pair<unsigned int, bool>> adjacency; // (face, same dir)
+    for_each_edge(h,
+                  [&](const std::size_t b, const std::size_t e)
+                  {
+                    if (e - b == 2)
+                    {
+                      ++adjacency_start[h[b].face + 1];
+                      ++adjacency_start[h[b + 1].face + 1];
+                    }
+                  });
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      adjacency_start[f + 1] += adjacency_start[f];
+    adjacency.resize(adjacency_start.back());
+    {
+      std::vector<unsigned int> fill(adjacency_start.begin(),
+                                     adjacency_start.end() - 1);
+      for_each_edge(h,
+                    [&](const std::size_t b, const std::size_t e)
+                    {
+                      if (e - b == 2)
+                      {
+                        const bool same = h[b].forward == h[b + 1].forward;
+                        adjacency[fill[h[b].face]++] = {h[b + 1].face, same};
+                        adjacency[fill[h[b + 1].face]++] = {h[b].face, same};
+                      }
+                    });
+    }
+
+    std::vector<unsigned int> piece;
+    components = 0;
+    for (unsigned int start = 0; start < faces.size(); ++start)
+    {
+      if (seen[start])
+        continue;
+      ++components;
+      piece.clear();
+      std::queue<unsigned int> queue;
+      queue.push(start);
+      seen[start] = 1;
+      while (!queue.empty())
+      {
+        const unsigned int f = queue.front();
+        queue.pop();
+        piece.push_back(f);
+        for (unsigned int i = adjacency_start[f]; i < adjacency_start[f + 1];
+             ++i)
+        {
+          const auto [g, same] = adjacency[i];
+          const char want      = flip[f] ^ char(same);
+          if (!seen[g])
+          {
+            seen[g] = 1;
+            flip[g] = want;
+            queue.push(g);
+          }
+          else if (flip[g] != want)
+            throw InputError(source_name,
+                             0,
+                             "the surface is not orientable (a Moebius-like "
+                             "band through face "
+                               + std::to_string(f) + ")");
+        }
+      }
+
+      // Outwards: positive signed volume about the piece's centroid.
+      dealii::Tensor<1, 3> centroid;
+      for (const unsigned int f : piece)
+        for (const unsigned int v : faces[f])
+          centroid += points[v];
+      centroid /= 3. * piece.size();
+      double volume6 = 0;
+      for (const unsigned int f : piece)
+      {
+        auto t = faces[f];
+        if (flip[f])
+          std::swap(t[1], t[2]);
+        volume6 += dealii::scalar_product(
+          points[t[0]] - dealii::Point<3>(centroid),
+          dealii::cross_product_3d(points[t[1]] - points[t[0]],
+                                   points[t[2]] - points[t[0]]));
+      }
+      if (volume6 < 0)
+        for (const unsigned int f : piece)
+          flip[f] ^= 1;
+    }
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      if (flip[f])
+      {
+        std::swap(faces[f][1], faces[f][2]);
+        ++report.flipped_faces;
+      }
+  }
+
+
+
+  void
+  TriangleMesh::build_adjacency()
+  {
+    const unsigned int nv = points.size();
+    const auto         h  = sorted_half_edges(faces);
+
+    std::vector<unsigned int>                          degree(nv, 0);
+    std::vector<std::pair<unsigned int, unsigned int>> edges;
+    std::vector<std::pair<unsigned int, unsigned int>> boundary;
+    for_each_edge(h,
+                  [&](const std::size_t b, const std::size_t e)
+                  {
+                    edges.emplace_back(h[b].lo, h[b].hi);
+                    ++degree[h[b].lo];
+                    ++degree[h[b].hi];
+                    if (e - b == 1)
+                      boundary.emplace_back(h[b].lo, h[b].hi);
+                  });
+    edge_count          = edges.size();
+    boundary_edge_count = boundary.size();
+
+    neighbour_start.assign(nv + 1, 0);
+    for (unsigned int v = 0; v < nv; ++v)
+      neighbour_start[v + 1] = neighbour_start[v] + degree[v];
+    neighbour_list.resize(neighbour_start[nv]);
+    std::vector<unsigned int> fill(neighbour_start.begin(),
+                                   neighbour_start.end() - 1);
+    for (const auto &[a, b] : edges)
+    {
+      neighbour_list[fill[a]++] = b;
+      neighbour_list[fill[b]++] = a;
+    }
+
+    face_start.assign(nv + 1, 0);
+    for (const auto &t : faces)
+      for (const unsigned int v : t)
+        ++face_start[v + 1];
+    for (unsigned int v = 0; v < nv; ++v)
+      face_start[v + 1] += face_start[v];
+    face_list.resize(face_start[nv]);
+    fill.assign(face_start.begin(), face_start.end() - 1);
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      for (const unsigned int v : faces[f])
+        face_list[fill[v]++] = f;
+
+    boundary_vertex.assign(nv, 0);
+    DisjointSets loops(nv);
+    for (const auto &[a, b] : boundary)
+    {
+      boundary_vertex[a] = boundary_vertex[b] = 1;
+      loops.join(a, b);
+    }
+    boundary_loops = 0;
+    for (unsigned int v = 0; v < nv; ++v)
+      if (boundary_vertex[v] && loops.find(v) == v)
+        ++boundary_loops;
+  }
+
+
+
+  dealii::Tensor<1, 3>
+  TriangleMesh::face_area_normal(const unsigned int f) const
+  {
+    const auto &t = faces[f];
+    return dealii::cross_product_3d(points[t[1]] - points[t[0]],
+                                    points[t[2]] - points[t[0]]);
+  }
+
+
+
+  dealii::Tensor<1, 3>
+  TriangleMesh::vertex_normal(const unsigned int v) const
+  {
+    dealii::Tensor<1, 3> n;
+    const auto [begin, end] = vertex_faces(v);
+    for (auto f = begin; f != end; ++f)
+      n += face_area_normal(*f);
+    const double norm = n.norm();
+    return norm > 0 ? n / norm : n;
+  }
+
+
+
+  std::vector<double>
+  TriangleMesh::vertex_areas() const
+  {
+    std::vector<double> a(points.size(), 0.);
+    for (unsigned int f = 0; f < faces.size(); ++f)
+    {
+      const double third = face_area_normal(f).norm() / 6.;
+      for (const unsigned int v : faces[f])
+        a[v] += third;
+    }
+    return a;
+  }
+
+
+
+  double
+  TriangleMesh::area() const
+  {
+    double a = 0;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      a += 0.5 * face_area_normal(f).norm();
+    return a;
+  }
+
+
+
+  double
+  TriangleMesh::volume() const
+  {
+    // Divergence theorem about the box centre, which keeps round-off small
+    // for meshes far from the origin.
+    const auto             box = bounding_box();
+    const dealii::Point<3> c   = 0.5 * (box.first + box.second);
+    double                 v6  = 0;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      v6
+        += dealii::scalar_product(points[faces[f][0]] - c, face_area_normal(f));
+    return v6 / 6.;
+  }
+
+
+
+  std::pair<dealii::Point<3>, dealii::Point<3>>
+  TriangleMesh::bounding_box() const
+  {
+    dealii::Point<3> lo = points[0], hi = points[0];
+    for (const auto &p : points)
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        lo[d] = std::min(lo[d], p[d]);
+        hi[d] = std::max(hi[d], p[d]);
+      }
+    return {lo, hi};
+  }
+
+
+
+  void
+  TriangleMesh::collect_rings(const unsigned int         v,
+                              const unsigned int         rings,
+                              std::vector<unsigned int> &result,
+                              std::vector<char>         &marker) const
+  {
+    result.clear();
+    result.push_back(v);
+    marker[v]         = 1;
+    std::size_t begin = 0;
+    for (unsigned int r = 0; r < rings; ++r)
+    {
+      const std::size_t end = result.size();
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const auto [nb, ne] = neighbours(result[i]);
+        for (auto w = nb; w != ne; ++w)
+          if (!marker[*w])
+          {
+            marker[*w] = 1;
+            result.push_back(*w);
+          }
+      }
+      begin = end;
+    }
+    for (const unsigned int w : result)
+      marker[w] = 0;
+  }
+
+
+
+  void
+  TriangleMesh::collect_radius(const unsigned int         v,
+                               const double               radius,
+                               std::vector<unsigned int> &result,
+                               std::vector<char>         &marker) const
+  {
+    const double r2 = radius * radius;
+    result.clear();
+    result.push_back(v);
+    marker[v] = 1;
+    for (std::size_t i = 0; i < result.size(); ++i)
+    {
+      const auto [nb, ne] = neighbours(result[i]);
+      for (auto w = nb; w != ne; ++w)
+        if (!marker[*w])
+        {
+          marker[*w] = 1;
+          if (points[*w].distance_square(points[v]) <= r2)
+            result.push_back(*w);
+        }
+    }
+    // Marked but rejected vertices must be cleared as well: walk again.
+    for (std::size_t i = 0; i < result.size(); ++i)
+    {
+      const auto [nb, ne] = neighbours(result[i]);
+      for (auto w = nb; w != ne; ++w)
+        marker[*w] = 0;
+    }
+    marker[v] = 0;
+  }
+} // namespace sulcus

@@ -1,0 +1,51 @@
+#!/bin/sh
+# Runs one sulcus-morph test case and writes the file "output" that deal.II's
+# test harness compares with NAME.output.
+#
+#   run_morph_case.sh SULCUS_MORPH NAME.prm DATA_DIR
+#
+# NAME.prm is not a parameter file but the case's description, in lines
+#   # test: args = SUBCOMMAND ARGS...   the sulcus-morph command line; @HERE@
+#                  is the folder of NAME.prm, @DATA@ the folder of the real
+#                  brain surfaces (SULCUS_DATA_DIR)
+#   # test: exit = N                    the expected exit code (default 0)
+#   # test: setup = SUBCOMMAND ARGS...  an earlier sulcus-morph command whose
+#                  files (in the working folder) the case reads, e.g. a
+#                  sampled analytic surface
+# The output holds the exit code, the error and warning lines (folders
+# removed), and standard output with a JSON object split into one member a
+# line; every number is rounded to 6 significant digits, so that the
+# comparison does not depend on the last bits of floating point.
+exe="$1"
+prm="$2"
+data="$3"
+here=$(cd "$(dirname "$prm")" && pwd)
+key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
+expect=$(key exit); expect=${expect:-0}
+args=$(key args | sed -e "s|@HERE@|$here|g" -e "s|@DATA@|$data|g")
+
+setup=$(key setup)
+# shellcheck disable=SC2086 # the arguments are split on purpose
+if [ -n "$setup" ] && ! "$exe" $setup > setup.log 2>&1; then
+  echo "setup command failed:"; cat setup.log; exit 1
+fi
+# shellcheck disable=SC2086
+"$exe" $args > stdout.log 2> stderr.log
+code=$?
+
+round() {
+  perl -pe 's/(?<![\w.])(-?\d+\.?\d*(?:[eE][-+]?\d+)?)(?![\w.])/sprintf("%.6g", $1)/ge'
+}
+{
+  echo "exit code $code"
+  grep '^sulcus-morph: \(error\|warning\):' stderr.log \
+    | sed -e "s|$here/||g" -e "s|$data/||g"
+  sed -e 's/,"/,\n"/g' -e "s|$here/||g" -e "s|$data/||g" stdout.log | round
+} > output
+
+if [ "$code" != "$expect" ]; then
+  echo "expected exit code $expect, got $code; output:"
+  cat stdout.log stderr.log
+  exit 1
+fi
+exit 0
