@@ -7,6 +7,7 @@
 #include <CGAL/convex_hull_3.h>
 
 #include <cmath>
+#include <unordered_set>
 
 namespace sulcus
 {
@@ -132,11 +133,28 @@ namespace sulcus
     std::vector<double> d(queries.size());
     if (triangles.empty())
       return d;
+    // Points that are hull vertices are at depth 0; on convex parts of a
+    // surface that is most of them, and it is an exact test since the hull
+    // keeps the input coordinates.
+    const auto hash = [](const dealii::Point<3> &p)
+    {
+      std::size_t h = 0;
+      for (unsigned int d = 0; d < 3; ++d)
+        h = h * 1000003u ^ std::hash<double>()(p[d]);
+      return h;
+    };
+    std::unordered_set<dealii::Point<3>, decltype(hash)> corners(
+      3 * hull.size(), hash);
+    for (const auto &t : hull)
+      corners.insert(t.begin(), t.end());
+
     // Consecutive vertices of a mesh are mostly close to each other, so the
     // previous answer is a good hint that prunes the tree search.
     Kernel::Point_3 hint = triangles[0][0];
     for (std::size_t i = 0; i < queries.size(); ++i)
     {
+      if (corners.count(queries[i]))
+        continue;
       const Kernel::Point_3 q = to_cgal(queries[i]);
       hint                    = tree.closest_point(q, hint);
       d[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(q, hint)));

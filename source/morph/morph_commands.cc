@@ -11,12 +11,15 @@
 #include <sulcus/morph/triangle_mesh.h>
 #include <sulcus/morph/vertex_field_output.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iostream>
 #include <map>
+#include <random>
 #include <sstream>
 
 namespace sulcus
@@ -198,7 +201,9 @@ namespace sulcus
       JsonObject t;
       for (const auto &[name, s] : seconds)
         t.add(name, s);
-      j.add("seconds", t);
+      rusage usage;
+      getrusage(RUSAGE_SELF, &usage);
+      j.add("seconds", t).add("max_rss_mb", usage.ru_maxrss / 1024.);
     }
 
     /** Prints the JSON or, for people, one "key: value" line per entry. */
@@ -309,8 +314,9 @@ namespace sulcus
             {"H~, no clip",
              make_histogram(
                s.rescaled_unclipped, s.weights, h.lo, h.hi, h.count.size())}};
-        if (!plot_histograms_png(
-              curves, field, cl.positional()[0], cl.value("--png", "")))
+        const std::string &in    = cl.positional()[0];
+        const std::string  title = in.substr(in.find_last_of('/') + 1);
+        if (!plot_histograms_png(curves, field, title, cl.value("--png", "")))
           std::cerr << "sulcus-morph: warning: gnuplot not found, no PNG"
                     << std::endl;
       }
@@ -582,20 +588,39 @@ namespace sulcus
     sample_command(const std::vector<std::string> &args)
     {
       const CommandLine cl(
-        args, {"--json"}, {"--out", "--mesh", "--level", "--jitter", "--seed"});
+        args,
+        {"--json"},
+        {"--out", "--mesh", "--level", "--jitter", "--seed", "--noise"});
       cl.expect_positional(1,
                            "sulcus-morph sample sphere|ellipsoid|torus|"
-                           "cylinder --out OUT.(ply|vtu|csv) [--mesh KIND] "
-                           "[--level L]");
+                           "cylinder --out OUT.(ply|vtu|csv|off) [--mesh KIND] "
+                           "[--level L] [--noise A]");
       if (!cl.has("--out"))
         throw InputError("<command line>", 0, "sample needs --out FILE");
       const AnalyticSurface surface(cl.positional()[0]);
-      const TriangleMesh    mesh(
-        surface.mesh(parse_test_mesh_kind(cl.value("--mesh", "regular")),
-                     cl.integer("--level", 2, 0, 9),
-                     cl.number("--jitter", 0.3, 0, 0.45),
-                     cl.integer("--seed", 1, 0, 1u << 30)),
-        surface.name());
+      SurfaceMesh           sampled
+        = surface.mesh(parse_test_mesh_kind(cl.value("--mesh", "regular")),
+                       cl.integer("--level", 2, 0, 9),
+                       cl.number("--jitter", 0.3, 0, 0.45),
+                       cl.integer("--seed", 1, 0, 1u << 30));
+      // Optional noise along the normal, a fraction of the mean edge length,
+      // for benchmark surfaces that are rough like reconstructions.
+      const double noise = cl.number("--noise", 0, 0, 1);
+      if (noise > 0)
+      {
+        double edge = 0;
+        for (const auto &t : sampled.triangles)
+          edge += sampled.vertices[t[0]].distance(sampled.vertices[t[1]]);
+        edge /= sampled.triangles.size();
+        std::mt19937                           random(7);
+        std::uniform_real_distribution<double> uniform(-1, 1);
+        for (auto &p : sampled.vertices)
+        {
+          const auto g = surface.gradient(p);
+          p += noise * edge * uniform(random) * g / g.norm();
+        }
+      }
+      const TriangleMesh mesh(sampled, surface.name());
       write_vertex_fields(mesh, VertexFields(), cl.value("--out", ""));
       JsonObject j = mesh_summary(mesh);
       report(cl, j);

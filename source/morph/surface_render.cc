@@ -18,15 +18,15 @@ namespace sulcus
     diverging_colour(const double s)
     {
       const double                t = std::clamp(s, 0., 1.);
-      const std::array<double, 3> blue{0.23, 0.30, 0.75},
-        white{0.87, 0.87, 0.87}, red{0.71, 0.02, 0.15};
+      const std::array<double, 3> blue{{0.23, 0.30, 0.75}},
+        white{{0.87, 0.87, 0.87}}, red{{0.71, 0.02, 0.15}};
       const auto mix = [](const std::array<double, 3> &a,
                           const std::array<double, 3> &b,
                           const double                 u)
       {
-        return std::array<double, 3>{a[0] + u * (b[0] - a[0]),
-                                     a[1] + u * (b[1] - a[1]),
-                                     a[2] + u * (b[2] - a[2])};
+        return std::array<double, 3>{{a[0] + u * (b[0] - a[0]),
+                                      a[1] + u * (b[1] - a[1]),
+                                      a[2] + u * (b[2] - a[2])}};
       };
       return t < 0.5 ? mix(blue, white, 2 * t) : mix(white, red, 2 * t - 1);
     }
@@ -122,11 +122,10 @@ namespace sulcus
     {
       // Looking along +axis, the right axis flips to keep a right-handed
       // picture.
-      return std::array<double, 3>{0.5 * options.width
-                                     + -sign * (p[right_axis] - cx) / pixel,
-                                   0.5 * options.height
-                                     - (p[up_axis] - cy) / pixel,
-                                   sign * p[depth_axis]};
+      return std::array<double, 3>{
+        {0.5 * options.width - sign * (p[right_axis] - cx) / pixel,
+         0.5 * options.height - (p[up_axis] - cy) / pixel,
+         sign * p[depth_axis]}};
     };
 
     const unsigned int         w = options.width, h = options.height;

@@ -65,7 +65,7 @@ namespace sulcus
       Scalar
       ply_type(const Tokenizer &in, const Token &t)
       {
-        Scalar type;
+        Scalar type = Scalar::float32;
         if (!parse_ply_type(t.str(), type))
           fail(in.file,
                t.line,

@@ -359,7 +359,7 @@ namespace sulcus
         const std::string  name = tag.attribute("Name", "Points");
         const std::string  what = "DataArray '" + name + "'";
 
-        Scalar type;
+        Scalar type = Scalar::float32;
         if (!parse_vtk_type(tag.attribute("type"), type))
           fail(file,
                line,
