@@ -2,12 +2,21 @@
 #include <sulcus/base/input_error.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace sulcus
 {
   namespace
   {
+    std::string
+    short_number(const double x)
+    {
+      char buffer[32];
+      std::snprintf(buffer, sizeof(buffer), "%g", x);
+      return buffer;
+    }
+
     InputError
     command_line_error(const std::string &message)
     {
@@ -84,7 +93,7 @@ namespace sulcus
     const double       x    = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || !std::isfinite(x) || x < lo || x > hi)
       throw command_line_error("option " + option + " needs a number in ["
-                               + std::to_string(lo) + ", " + std::to_string(hi)
+                               + short_number(lo) + ", " + short_number(hi)
                                + "], not '" + text + "'");
     return x;
   }

@@ -4,9 +4,13 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace sulcus
@@ -32,9 +36,91 @@ namespace sulcus
 
 
 
+  namespace
+  {
+    /**
+     * CGAL's hull of @p points as triangles. The Surface_mesh overload is
+     * used because the triangle-soup overload of CGAL 5.5 (Debian 12) loses
+     * vertices on thin, nearly flat hulls.
+     */
+    std::vector<std::array<dealii::Point<3>, 3>>
+    cgal_hull(const std::vector<Kernel::Point_3> &points)
+    {
+      CGAL::Surface_mesh<Kernel::Point_3> hull;
+      CGAL::convex_hull_3(points.begin(), points.end(), hull);
+      std::vector<std::array<dealii::Point<3>, 3>> triangles;
+      triangles.reserve(hull.number_of_faces());
+      for (const auto f : hull.faces())
+      {
+        std::vector<dealii::Point<3>> corner;
+        for (const auto v : CGAL::vertices_around_face(hull.halfedge(f), hull))
+          corner.push_back(from_cgal(hull.point(v)));
+        for (std::size_t k = 1; k + 1 < corner.size(); ++k)
+          triangles.push_back({{corner[0], corner[k], corner[k + 1]}});
+      }
+      return triangles;
+    }
+
+    /**
+     * The hull of points that all lie in one plane (a flat patch): CGAL's 3D
+     * hull is not defined there, so the 2D hull in the plane is returned as
+     * a fan, which has the patch's own area. Returns false, leaving
+     * @p triangles alone, if the points are not coplanar; an empty fan if
+     * they are collinear.
+     */
+    bool
+    flat_hull(const std::vector<dealii::Point<3>>          &points,
+              std::vector<std::array<dealii::Point<3>, 3>> &triangles)
+    {
+      const dealii::Point<3> &a = points[0];
+      std::size_t             b = 0, c = 0;
+      for (std::size_t i = 1; i < points.size(); ++i)
+        if (points[i].distance_square(a) > points[b].distance_square(a))
+          b = i;
+      const dealii::Tensor<1, 3> ab = points[b] - a;
+      dealii::Tensor<1, 3>       normal;
+      for (std::size_t i = 1; i < points.size(); ++i)
+      {
+        const auto n = dealii::cross_product_3d(ab, points[i] - a);
+        if (n.norm() > normal.norm())
+        {
+          normal = n;
+          c      = i;
+        }
+      }
+      const double extent = std::sqrt(points[b].distance_square(a));
+      if (c == 0 || normal.norm() <= 1e-14 * extent * extent)
+        return true; // collinear: no area
+      normal /= normal.norm();
+      for (const auto &p : points)
+        if (std::abs(normal * (p - a)) > 1e-12 * extent)
+          return false;
+      const dealii::Tensor<1, 3>   u = ab / ab.norm();
+      const dealii::Tensor<1, 3>   v = dealii::cross_product_3d(normal, u);
+      std::vector<Kernel::Point_2> in, out;
+      for (const auto &p : points)
+        in.emplace_back(u * (p - a), v * (p - a));
+      CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));
+      const auto lift = [&](const Kernel::Point_2 &q)
+      {
+        return dealii::Point<3>(a + CGAL::to_double(q.x()) * u
+                                + CGAL::to_double(q.y()) * v);
+      };
+      for (std::size_t k = 1; k + 1 < out.size(); ++k)
+        triangles.push_back({{lift(out[0]), lift(out[k]), lift(out[k + 1])}});
+      return true;
+    }
+  } // namespace
+
+
+
   std::vector<std::array<dealii::Point<3>, 3>>
   convex_hull_triangles(const std::vector<dealii::Point<3>> &points)
   {
+    std::vector<std::array<dealii::Point<3>, 3>> flat;
+    if (points.empty() || flat_hull(points, flat))
+      return flat;
+
     // Akl-Toussaint: the points extreme along 26 directions span a polytope
     // inside the hull; points strictly inside it cannot be hull vertices.
     // On brain surfaces this discards most points before the hull is built.
@@ -52,32 +138,32 @@ namespace sulcus
               best = p;
           extreme.push_back(best);
         }
-    std::vector<Kernel::Point_3> inner_points;
+    // The filter needs a solid inner polytope; if the extreme points are
+    // coplanar (a shallow open patch), every point stays a candidate.
+    std::vector<dealii::Point<3>> inner_points;
     for (const unsigned int p : extreme)
-      inner_points.push_back(to_cgal(points[p]));
-    std::vector<Kernel::Point_3>            inner_vertices;
-    std::vector<std::array<std::size_t, 3>> inner_faces;
-    CGAL::convex_hull_3(inner_points.begin(),
-                        inner_points.end(),
-                        inner_vertices,
-                        inner_faces);
+      inner_points.push_back(points[p]);
+    std::vector<std::array<dealii::Point<3>, 3>>         inner_flat;
     std::vector<std::pair<dealii::Tensor<1, 3>, double>> planes;
-    for (const auto &f : inner_faces)
+    if (!flat_hull(inner_points, inner_flat))
     {
-      const dealii::Point<3> a = from_cgal(inner_vertices[f[0]]),
-                             b = from_cgal(inner_vertices[f[1]]),
-                             c = from_cgal(inner_vertices[f[2]]);
-      dealii::Tensor<1, 3> n   = dealii::cross_product_3d(b - a, c - a);
-      if (n.norm() == 0)
-        continue;
-      n /= n.norm();
-      planes.emplace_back(n, n * a);
+      std::vector<Kernel::Point_3> inner;
+      for (const auto &p : inner_points)
+        inner.push_back(to_cgal(p));
+      for (const auto &t : cgal_hull(inner))
+      {
+        dealii::Tensor<1, 3> n
+          = dealii::cross_product_3d(t[1] - t[0], t[2] - t[0]);
+        if (n.norm() == 0)
+          continue;
+        n /= n.norm();
+        planes.emplace_back(n, n * t[0]);
+      }
     }
-    const auto                   box       = std::minmax_element(points.begin(),
-                                         points.end(),
-                                         [](const auto &x, const auto &y)
-                                         { return x.norm() < y.norm(); });
-    const double                 tolerance = 1e-9 * (1 + box.second->norm());
+    double largest_norm = 0;
+    for (const auto &p : points)
+      largest_norm = std::max(largest_norm, p.norm());
+    const double                 tolerance = 1e-9 * (1 + largest_norm);
     std::vector<Kernel::Point_3> candidates;
     for (const auto &p : points)
     {
@@ -92,16 +178,7 @@ namespace sulcus
         candidates.push_back(to_cgal(p));
     }
 
-    std::vector<Kernel::Point_3>            vertices;
-    std::vector<std::array<std::size_t, 3>> faces;
-    CGAL::convex_hull_3(candidates.begin(), candidates.end(), vertices, faces);
-    std::vector<std::array<dealii::Point<3>, 3>> triangles;
-    triangles.reserve(faces.size());
-    for (const auto &f : faces)
-      triangles.push_back({{from_cgal(vertices[f[0]]),
-                            from_cgal(vertices[f[1]]),
-                            from_cgal(vertices[f[2]])}});
-    return triangles;
+    return cgal_hull(candidates);
   }
 
 

@@ -446,6 +446,17 @@ namespace sulcus
                         const double       jitter,
                         const unsigned int seed) const
   {
+    // Beyond these levels the meshes (or the marching grid) outgrow the
+    // memory of a workstation.
+    const unsigned int max_level = (kind == TestMeshKind::marching) ? 4 : 7;
+    if (level > max_level)
+      throw InputError("<command line>",
+                       0,
+                       "level " + std::to_string(level) + " is too fine for a "
+                         + (kind == TestMeshKind::marching ? "marching"
+                                                           : "regular or "
+                                                             "jittered")
+                         + " mesh (at most " + std::to_string(max_level) + ")");
     if (kind == TestMeshKind::marching)
       return marching_mesh(level);
     SurfaceMesh m = regular_mesh(level);

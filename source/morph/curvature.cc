@@ -27,6 +27,8 @@ namespace sulcus
     std::pair<Vector, Vector>
     tangent_frame(const Vector &n)
     {
+      if (n.norm() == 0) // a vertex of zero-area faces only
+        return {Vector({1., 0., 0.}), Vector({0., 1., 0.})};
       Vector       axis;
       unsigned int smallest = 0;
       for (unsigned int d = 1; d < 3; ++d)

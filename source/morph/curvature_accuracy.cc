@@ -37,6 +37,8 @@ namespace sulcus
       e.si_max    = std::max(e.si_max, dSI);
       ++n;
     }
+    if (n == 0)
+      return e;
     e.mean_rms  = std::sqrt(e.mean_rms / n);
     e.gauss_rms = std::sqrt(e.gauss_rms / n);
     e.si_rms    = std::sqrt(e.si_rms / n);

@@ -1,3 +1,4 @@
+#include <sulcus/base/disjoint_sets.h>
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/disk_topology.h>
 
@@ -59,24 +60,6 @@ namespace sulcus
         surface.triangles.push_back(
           {{loop[(i + 1) % loop.size()], loop[i], c}});
     }
-
-    /** Union-find over faces for the dual spanning tree. */
-    struct Sets
-    {
-      explicit Sets(const unsigned int n)
-          : parent(n)
-      {
-        std::iota(parent.begin(), parent.end(), 0u);
-      }
-      unsigned int
-      find(unsigned int i)
-      {
-        while (parent[i] != i)
-          i = parent[i] = parent[parent[i]];
-        return i;
-      }
-      std::vector<unsigned int> parent;
-    };
 
     /**
      * A short non-separating cycle of @p mesh (a handle), as vertices. The
@@ -175,16 +158,11 @@ namespace sulcus
                   order.end(),
                   [&](unsigned int x, unsigned int y)
                   { return sigma(x) > sigma(y); });
-        Sets sets(faces.size());
+        DisjointSets sets(faces.size());
         for (const unsigned int e : order)
         {
-          const unsigned int p = sets.find(edges[e].face[0]),
-                             q = sets.find(edges[e].face[1]);
-          if (p != q)
-          {
-            sets.parent[p] = q; // a dual tree edge
-            continue;
-          }
+          if (sets.join(edges[e].face[0], edges[e].face[1]))
+            continue; // a dual tree edge
           if (sigma(e) >= best_length)
             continue;
           // A leftover edge: its cycle through the tree, trimmed at the
@@ -306,9 +284,9 @@ namespace sulcus
                        "without a cut; cut it first (sulcus-morph "
                        "hemisphere)");
     TriangleMesh::Options keep_largest;
-    keep_largest.repair_non_manifold    = true;
-    keep_largest.min_component_fraction = 0.999;
-    SurfaceMesh current                 = to_surface(input);
+    keep_largest.repair_non_manifold = true;
+    keep_largest.keep_largest_only   = true;
+    SurfaceMesh current              = to_surface(input);
     for (;;)
     {
       const TriangleMesh mesh(current, input.source(), keep_largest);

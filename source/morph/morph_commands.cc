@@ -317,8 +317,10 @@ namespace sulcus
         const std::string &in    = cl.positional()[0];
         const std::string  title = in.substr(in.find_last_of('/') + 1);
         if (!plot_histograms_png(curves, field, title, cl.value("--png", "")))
-          std::cerr << "sulcus-morph: warning: gnuplot not found, no PNG"
-                    << std::endl;
+          std::cerr
+            << "sulcus-morph: warning: gnuplot is not installed or failed, "
+               "no PNG written"
+            << std::endl;
       }
       JsonObject j;
       j.add("field", field)
@@ -433,15 +435,21 @@ namespace sulcus
                            + std::to_string(plane) + " leaves nothing on the "
                            + side + " side");
       TriangleMesh::Options largest;
-      largest.min_component_fraction = 0.999;
-      largest.repair_non_manifold    = true;
+      largest.keep_largest_only   = true;
+      largest.repair_non_manifold = true;
       const TriangleMesh cut(half, cl.positional()[0], largest);
       DiskRepairReport   repair;
       SurfaceMesh        disk = make_disk(cut, repair);
 
       // Normalise by L = Lx / 2, the half-width of the whole brain, about
       // the centre of its bounding box.
-      const double           L = 0.5 * (box.second[axis] - box.first[axis]);
+      const double L = 0.5 * (box.second[axis] - box.first[axis]);
+      if (!(L > 0) && !cl.has("--no-normalise"))
+        throw InputError(cl.positional()[0],
+                         0,
+                         "the surface has no extent along " + axis_name
+                           + ", so L = Lx/2 is 0; use --no-normalise or "
+                             "another --axis");
       const dealii::Point<3> centre = 0.5 * (box.first + box.second);
       if (!cl.has("--no-normalise"))
         for (auto &p : disk.vertices)

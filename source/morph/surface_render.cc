@@ -114,8 +114,9 @@ namespace sulcus
     const double extent
       = std::max(box.second[right_axis] - box.first[right_axis],
                  box.second[up_axis] - box.first[up_axis]);
-    const double pixel
-      = 1.08 * extent / std::min(options.width, options.height);
+    // A surface seen edge-on (zero extent) still gets a finite scale.
+    const double pixel = 1.08 * (extent > 0 ? extent : 1.)
+                         / std::min(options.width, options.height);
     const double cx = 0.5 * (box.first[right_axis] + box.second[right_axis]);
     const double cy = 0.5 * (box.first[up_axis] + box.second[up_axis]);
     const auto   screen = [&](const dealii::Point<3> &p)
@@ -141,6 +142,8 @@ namespace sulcus
       if (area == 0)
         continue;
       auto n = mesh.face_area_normal(f);
+      if (n.norm() == 0)
+        continue;
       n /= n.norm();
       const double light = 0.25 + 0.75 * std::abs(n[depth_axis]);
       const int x0 = std::max(0, int(std::floor(std::min({a[0], b[0], c[0]}))));

@@ -117,8 +117,14 @@ namespace sulcus
     std::sort(maxima.begin(), maxima.end());
     std::vector<double> centres;
     for (unsigned int k = 0; k < std::min<std::size_t>(n, maxima.size()); ++k)
-      centres.push_back(
-        0.5 * (bin_lo(maxima[k].second) + bin_hi(maxima[k].second)));
+    {
+      // The centre of a plateau of equal smoothed counts, not its left end.
+      const int i    = maxima[k].second;
+      int       last = i;
+      while (last + 1 < m && smooth[last + 1] == smooth[i])
+        ++last;
+      centres.push_back(lo + (hi - lo) * (0.5 * (i + last) + 0.5) / m);
+    }
     return centres;
   }
 
@@ -131,15 +137,20 @@ namespace sulcus
                  const double               hi,
                  const unsigned int         bins)
   {
-    Histogram h{lo, hi, std::vector<double>(bins, 0.), {}};
-    double    total = 0;
+    // A constant field (a sphere's H) has no range: centre one on it.
+    const double width = (hi > lo) ? hi - lo : std::max(1., std::abs(lo));
+    Histogram    h{(hi > lo) ? lo : lo - 0.5 * width,
+                (hi > lo) ? hi : lo + 0.5 * width,
+                std::vector<double>(bins, 0.),
+                {}};
+    double total = 0;
     for (std::size_t i = 0; i < values.size(); ++i)
     {
       const double w = weights.empty() ? 1. : weights[i];
-      const int    b
-        = std::clamp<int>(std::floor((values[i] - lo) / (hi - lo) * bins),
-                          0,
-                          int(bins) - 1);
+      // Clamp as a double: an outlier far outside [lo, hi] must not
+      // overflow the conversion to int (NaN goes to the first bin).
+      const double x = (values[i] - h.lo) / (h.hi - h.lo) * bins;
+      const int    b = !(x >= 0) ? 0 : (x >= bins ? int(bins) - 1 : int(x));
       h.count[b] += w;
       total += w;
     }
@@ -174,6 +185,8 @@ namespace sulcus
       else
         c.gyral_node += w;
     }
+    if (!(total > 0))
+      return c; // no area at all: every fraction is 0
     for (double *f : {&c.sulcal_pit,
                       &c.sulcal_saddle,
                       &c.saddle,
@@ -188,6 +201,8 @@ namespace sulcus
   double
   quantile(std::vector<double> values, const double q)
   {
+    if (values.empty())
+      return 0;
     const std::size_t k
       = std::min(values.size() - 1, std::size_t(q * (values.size() - 1) + 0.5));
     std::nth_element(values.begin(), values.begin() + k, values.end());
@@ -211,7 +226,8 @@ namespace sulcus
     for (const auto &t : hull)
       g.hull_area
         += 0.5 * dealii::cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
-    g.gyrification_index = g.area / g.hull_area;
+    // A degenerate (collinear) surface has no hull area; it is its own hull.
+    g.gyrification_index = (g.hull_area > 0) ? g.area / g.hull_area : 1.;
     g.sulcal_depth       = distance_to_hull(hull, mesh.vertices());
     g.depth_seconds
       = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

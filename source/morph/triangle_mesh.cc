@@ -1,3 +1,4 @@
+#include <sulcus/base/disjoint_sets.h>
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/triangle_mesh.h>
 
@@ -68,32 +69,6 @@ namespace sulcus
       }
     }
 
-    /** Union-find with path halving. */
-    struct DisjointSets
-    {
-      explicit DisjointSets(const unsigned int n)
-          : parent(n)
-      {
-        std::iota(parent.begin(), parent.end(), 0u);
-      }
-
-      unsigned int
-      find(unsigned int i)
-      {
-        while (parent[i] != i)
-          i = parent[i] = parent[parent[i]];
-        return i;
-      }
-
-      void
-      join(const unsigned int i, const unsigned int j)
-      {
-        parent[find(i)] = find(j);
-      }
-
-      std::vector<unsigned int> parent;
-    };
-
     double
     triangle_area(const std::vector<dealii::Point<3>> &p,
                   const std::array<unsigned int, 3>   &f)
@@ -126,6 +101,9 @@ namespace sulcus
                   + " small components dropped ("
                   + std::to_string(dropped_component_faces) + " faces)");
     add(unused_vertices, "vertices not used by any face dropped");
+    add(split_vertices,
+        "pinched vertices (several fans of faces) split into one copy per "
+        "fan");
     add(flipped_faces, "faces flipped to orient the surface outwards");
     return w;
   }
@@ -268,12 +246,18 @@ namespace sulcus
       std::vector<unsigned int> size(kept.size(), 0);
       for (unsigned int f = 0; f < kept.size(); ++f)
         ++size[sets.find(f)];
-      const unsigned int largest = *std::max_element(size.begin(), size.end());
+      const unsigned int largest_root
+        = std::max_element(size.begin(), size.end()) - size.begin();
+      const unsigned int                       largest = size[largest_root];
       std::vector<std::array<unsigned int, 3>> big;
       for (unsigned int f = 0; f < kept.size(); ++f)
       {
         const unsigned int root = sets.find(f);
-        if (size[root] >= options.min_component_fraction * largest)
+        const bool         keep
+          = options.keep_largest_only
+              ? root == largest_root
+              : size[root] >= options.min_component_fraction * largest;
+        if (keep)
           big.push_back(kept[f]);
         else
         {
@@ -308,6 +292,69 @@ namespace sulcus
       for (auto &v : t)
         v = new_number[v];
     faces.swap(kept);
+    split_pinched_vertices();
+  }
+
+
+
+  void
+  TriangleMesh::split_pinched_vertices()
+  {
+    // A vertex whose faces form several fans (two cones touching at their
+    // tips, two boundary loops meeting at a point) gets one copy per fan, so
+    // that boundary loops, genus and one-rings are those of a manifold.
+    const unsigned int        nv = points.size();
+    std::vector<unsigned int> start(nv + 1, 0), list(3 * faces.size());
+    for (const auto &t : faces)
+      for (const unsigned int v : t)
+        ++start[v + 1];
+    for (unsigned int v = 0; v < nv; ++v)
+      start[v + 1] += start[v];
+    std::vector<unsigned int> fill(start.begin(), start.end() - 1);
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      for (const unsigned int v : faces[f])
+        list[fill[v]++] = f;
+
+    const auto shares_edge_at
+      = [&](const unsigned int v, const unsigned int f, const unsigned int g)
+    {
+      for (const unsigned int a : faces[f])
+        for (const unsigned int b : faces[g])
+          if (a == b && a != v)
+            return true;
+      return false;
+    };
+    for (unsigned int v = 0; v < nv; ++v)
+    {
+      const unsigned int n = start[v + 1] - start[v];
+      if (n < 2)
+        continue;
+      DisjointSets fans(n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = i + 1; j < n; ++j)
+          if (shares_edge_at(v, list[start[v] + i], list[start[v] + j]))
+            fans.join(i, j);
+      const unsigned int        first = fans.find(0);
+      std::vector<unsigned int> copy(n, dealii::numbers::invalid_unsigned_int);
+      bool                      split = false;
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        const unsigned int root = fans.find(i);
+        if (root == first)
+          continue;
+        if (copy[root] == dealii::numbers::invalid_unsigned_int)
+        {
+          copy[root] = points.size();
+          points.push_back(points[v]);
+          input_numbers.push_back(input_numbers[v]);
+        }
+        for (auto &w : faces[list[start[v] + i]])
+          if (w == v)
+            w = copy[root];
+        split = true;
+      }
+      report.split_vertices += split;
+    }
   }
 
 

@@ -1,6 +1,7 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/vertex_field_output.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +16,13 @@ namespace sulcus
     {
       const auto dot = filename.rfind('.');
       return dot == std::string::npos ? "" : filename.substr(dot);
+    }
+
+    std::string
+    without_quotes(std::string text)
+    {
+      std::replace(text.begin(), text.end(), '\'', '"');
+      return text;
     }
 
     std::ofstream
@@ -175,6 +183,12 @@ namespace sulcus
     const std::string                                    &title,
     const std::string                                    &filename)
   {
+    // The names go into a gnuplot script and a shell command line inside
+    // single quotes.
+    if (filename.find('\'') != std::string::npos)
+      throw InputError(filename,
+                       0,
+                       "a PNG file name must not contain a single quote");
     if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
       return false;
     const std::string data = filename + ".dat", script = filename + ".gp";
@@ -191,8 +205,9 @@ namespace sulcus
     {
       std::ofstream out = open_for_writing(script);
       out << "set terminal png size 900,600\nset output '" << filename
-          << "'\nset title '" << title << "' noenhanced\nset xlabel '"
-          << x_label << "' noenhanced\nset ylabel 'probability'\n"
+          << "'\nset title '" << without_quotes(title)
+          << "' noenhanced\nset xlabel '" << x_label
+          << "' noenhanced\nset ylabel 'probability'\n"
           << "set key top left noenhanced\nset grid\nplot ";
       for (unsigned int c = 0; c < curves.size(); ++c)
         out << (c ? ", " : "") << "'" << data << "' index " << c

@@ -10,7 +10,8 @@ namespace sulcus
 {
   /**
    * The convex hull of a point cloud in 3D as triangles (CGAL's
-   * convex_hull_3, planar facets split into fans). Used for the
+   * convex_hull_3; for points in one plane, the 2D hull in that plane as a
+   * fan, and nothing for collinear points). Used for the
    * gyrification index (surface area over hull area) of simulated and real
    * brains and for the sulcal depth (distance to the hull).
    */

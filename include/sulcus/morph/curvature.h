@@ -56,7 +56,11 @@ namespace sulcus
     std::vector<double> mean, gauss, k1, k2;
     /** Principal directions (unit, tangent); empty for cotangent. */
     std::vector<dealii::Tensor<1, 3>> direction1, direction2;
-    /** Vertices where the fit had too few neighbours and used fewer terms. */
+    /**
+     * Vertices where no curvature could be estimated (no jet fits even
+     * after widening the neighbourhood and lowering the degree, or no area
+     * for the cotangent formulas); they get H = K = 0.
+     */
     unsigned int reduced_fits = 0;
 
     double

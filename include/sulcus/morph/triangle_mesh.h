@@ -25,6 +25,7 @@ namespace sulcus
     unsigned int dropped_component_faces = 0;
     unsigned int unused_vertices         = 0;
     unsigned int flipped_faces           = 0;
+    unsigned int split_vertices          = 0;
 
     /** One line per change, empty if the surface was clean. */
     std::vector<std::string>
@@ -40,11 +41,13 @@ namespace sulcus
    * faces) are refused, or with @p repair_non_manifold resolved by dropping
    * the smallest extra faces, components much smaller than the largest one
    * are dropped (MRI reconstructions carry floating fragments), unused
-   * vertices are removed, and every component is oriented consistently and
-   * then outwards (positive signed volume about its centroid, which is the
+   * vertices are removed, vertices where several fans of faces meet are
+   * split into one copy per fan, and every component is oriented consistently
+   * and then outwards (positive signed volume about its centroid, which is the
    * outward direction for a closed surface and for a cap such as a
-   * hemisphere). Vertex numbers change when vertices are dropped;
-   * input_index() maps back to the file's numbering.
+   * hemisphere). Vertex numbers change when vertices are dropped or split;
+   * input_index() maps back to the file's numbering (the copies of a split
+   * vertex share it).
    */
   class TriangleMesh
   {
@@ -58,6 +61,8 @@ namespace sulcus
        * largest component.
        */
       double min_component_fraction = 0.05;
+      /** Keep exactly one component, the largest (ties: the first). */
+      bool keep_largest_only = false;
     };
 
     /**
@@ -252,6 +257,9 @@ namespace sulcus
   private:
     void
     clean(const SurfaceMesh &surface, const Options &options);
+
+    void
+    split_pinched_vertices();
 
     void
     orient();

@@ -41,7 +41,7 @@ namespace sulcus
 
   /**
    * Plots histograms (probability per bin) with gnuplot into a PNG.
-   * Returns false, writing nothing, if gnuplot is not installed.
+   * Returns false, writing nothing, if gnuplot is not installed or fails.
    */
   bool
   plot_histograms_png(
