@@ -9,6 +9,9 @@
 #                  is the folder of NAME.prm, @DATA@ the folder of the real
 #                  brain surfaces (SULCUS_DATA_DIR)
 #   # test: exit = N                    the expected exit code (default 0)
+#   # test: show = FILE                 a file the command writes (in the
+#                  working folder): its first 6 lines and its line count are
+#                  appended to the output
 #   # test: setup = SUBCOMMAND ARGS...  an earlier sulcus-morph command whose
 #                  files (in the working folder) the case reads, e.g. a
 #                  sampled analytic surface
@@ -41,6 +44,11 @@ round() {
   grep '^sulcus-morph: \(error\|warning\):' stderr.log \
     | sed -e "s|$here/||g" -e "s|$data/||g"
   sed -e 's/,"/,\n"/g' -e "s|$here/||g" -e "s|$data/||g" stdout.log | round
+  show=$(key show)
+  if [ -n "$show" ]; then
+    echo "$show: $(wc -l < "$show") lines"
+    head -n 6 "$show" | round
+  fi
 } > output
 
 if [ "$code" != "$expect" ]; then

@@ -50,9 +50,10 @@ namespace sulcus
       CGAL::convex_hull_3(points.begin(), points.end(), hull);
       std::vector<std::array<dealii::Point<3>, 3>> triangles;
       triangles.reserve(hull.number_of_faces());
+      std::vector<dealii::Point<3>> corner;
       for (const auto f : hull.faces())
       {
-        std::vector<dealii::Point<3>> corner;
+        corner.clear();
         for (const auto v : CGAL::vertices_around_face(hull.halfedge(f), hull))
           corner.push_back(from_cgal(hull.point(v)));
         for (std::size_t k = 1; k + 1 < corner.size(); ++k)

@@ -36,7 +36,7 @@ namespace sulcus
 
     /** Options every subcommand that reads a surface understands. */
     const std::set<std::string> surface_flags
-      = {"--json", "--repair", "--timings"};
+      = {"--json", "--repair", "--keep-orientation", "--timings"};
     const std::set<std::string> surface_options = {"--method",
                                                    "--rings",
                                                    "--radius",
@@ -70,6 +70,7 @@ namespace sulcus
               std::map<std::string, double> &seconds)
     {
       TriangleMesh::Options options;
+      options.orient_outwards     = !cl.has("--keep-orientation");
       options.repair_non_manifold = cl.has("--repair");
       options.min_component_fraction
         = cl.number("--min-component", options.min_component_fraction, 0, 1);
@@ -597,12 +598,12 @@ namespace sulcus
     {
       const CommandLine cl(
         args,
-        {"--json"},
+        {"--json", "--inward"},
         {"--out", "--mesh", "--level", "--jitter", "--seed", "--noise"});
       cl.expect_positional(1,
                            "sulcus-morph sample sphere|ellipsoid|torus|"
                            "cylinder --out OUT.(ply|vtu|csv|off) [--mesh KIND] "
-                           "[--level L] [--noise A]");
+                           "[--level L] [--noise A] [--inward]");
       if (!cl.has("--out"))
         throw InputError("<command line>", 0, "sample needs --out FILE");
       const AnalyticSurface surface(cl.positional()[0]);
@@ -628,7 +629,15 @@ namespace sulcus
           p += noise * edge * uniform(random) * g / g.norm();
         }
       }
-      const TriangleMesh mesh(sampled, surface.name());
+      // Outwards, or inwards on request (to test orientation handling).
+      const TriangleMesh outwards(sampled, surface.name());
+      SurfaceMesh        oriented{outwards.vertices(), outwards.triangles()};
+      if (cl.has("--inward"))
+        for (auto &t : oriented.triangles)
+          std::swap(t[1], t[2]);
+      TriangleMesh::Options keep;
+      keep.orient_outwards = false;
+      const TriangleMesh mesh(oriented, surface.name(), keep);
       write_vertex_fields(mesh, VertexFields(), cl.value("--out", ""));
       JsonObject j = mesh_summary(mesh);
       report(cl, j);
@@ -657,7 +666,7 @@ namespace sulcus
            "(3), --radius R,\n"
            "  --clip none|sigma:K|percentile:P (sigma:1), --weight "
            "vertex|area, --repair,\n"
-           "  --min-component F (0.05), --json, --timings\n"
+           "  --min-component F (0.05), --keep-orientation, --json, --timings\n"
            "IN: .off .ply .stl .obj .vtk .vtu; see doc/morphometry.md\n";
   }
 

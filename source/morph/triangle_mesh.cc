@@ -125,7 +125,7 @@ namespace sulcus
       , n_input(surface.vertices.size())
   {
     clean(surface, options);
-    orient();
+    orient(options.orient_outwards);
     build_adjacency();
   }
 
@@ -162,72 +162,71 @@ namespace sulcus
       else
         kept.push_back(t);
     }
+    // One sort of the half-edges serves duplicates, non-manifold edges and
+    // components; faces are only marked here and removed at the end.
+    const auto        h = sorted_half_edges(kept);
+    std::vector<char> drop(kept.size(), 0);
+    const auto        same_vertices = [&](unsigned int f, unsigned int g)
     {
-      std::vector<std::pair<std::array<unsigned int, 3>, unsigned int>> key;
-      key.reserve(kept.size());
-      for (unsigned int f = 0; f < kept.size(); ++f)
-      {
-        auto k = kept[f];
-        std::sort(k.begin(), k.end());
-        key.emplace_back(k, f);
-      }
-      std::sort(key.begin(), key.end());
-      std::vector<char> drop(kept.size(), 0);
-      for (unsigned int i = 1; i < key.size(); ++i)
-        if (key[i].first == key[i - 1].first)
-          drop[key[i].second] = 1;
-      std::vector<std::array<unsigned int, 3>> unique;
-      for (unsigned int f = 0; f < kept.size(); ++f)
-        if (!drop[f])
-          unique.push_back(kept[f]);
-      report.duplicate_faces = kept.size() - unique.size();
-      kept.swap(unique);
-    }
+      auto a = kept[f], b = kept[g];
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      return a == b;
+    };
+    for_each_edge(h,
+                  [&](const std::size_t b, const std::size_t e)
+                  {
+                    for (std::size_t i = b; i < e; ++i)
+                      for (std::size_t j = i + 1; j < e; ++j)
+                        if (same_vertices(h[i].face, h[j].face))
+                          drop[std::max(h[i].face, h[j].face)] = 1;
+                  });
+    report.duplicate_faces = std::count(drop.begin(), drop.end(), 1);
+
+    // The faces of an edge that are still kept.
+    std::vector<unsigned int> live;
+    const auto                live_faces = [&](std::size_t b, std::size_t e)
+    {
+      live.clear();
+      for (std::size_t i = b; i < e; ++i)
+        if (!drop[h[i].face])
+          live.push_back(h[i].face);
+      return live.size();
+    };
 
     // Non-manifold edges: refuse, or keep the two largest faces.
-    {
-      const auto        h = sorted_half_edges(kept);
-      std::vector<char> drop(kept.size(), 0);
-      for_each_edge(
-        h,
-        [&](const std::size_t b, const std::size_t e)
+    unsigned int n_bad = 0;
+    for_each_edge(h,
+                  [&](const std::size_t b, const std::size_t e)
+                  { n_bad += (live_faces(b, e) > 2); });
+    for_each_edge(
+      h,
+      [&](const std::size_t b, const std::size_t e)
+      {
+        if (live_faces(b, e) <= 2)
+          return;
+        if (!options.repair_non_manifold)
+          throw InputError(
+            source_name,
+            0,
+            "the edge between vertices " + std::to_string(h[b].lo) + " and "
+              + std::to_string(h[b].hi) + " is shared by "
+              + std::to_string(live.size())
+              + " faces, so the surface is not a manifold there ("
+              + std::to_string(n_bad)
+              + " such edges); use --repair to drop the extra faces");
+        ++report.non_manifold_edges;
+        std::vector<std::pair<double, unsigned int>> by_area;
+        for (const unsigned int f : live)
+          by_area.emplace_back(-triangle_area(surface.vertices, kept[f]), f);
+        std::sort(by_area.begin(), by_area.end());
+        for (std::size_t i = 2; i < by_area.size(); ++i)
         {
-          if (e - b <= 2)
-            return;
-          if (!options.repair_non_manifold)
-          {
-            unsigned int n_bad = 0;
-            for_each_edge(h,
-                          [&](const std::size_t b2, const std::size_t e2)
-                          { n_bad += (e2 - b2 > 2); });
-            throw InputError(
-              source_name,
-              0,
-              "the edge between vertices " + std::to_string(h[b].lo) + " and "
-                + std::to_string(h[b].hi) + " is shared by "
-                + std::to_string(e - b)
-                + " faces, so the surface is not a manifold there ("
-                + std::to_string(n_bad)
-                + " such edges); use --repair to drop the extra faces");
-          }
-          ++report.non_manifold_edges;
-          std::vector<std::pair<double, unsigned int>> by_area;
-          for (std::size_t i = b; i < e; ++i)
-            by_area.emplace_back(-triangle_area(surface.vertices,
-                                                kept[h[i].face]),
-                                 h[i].face);
-          std::sort(by_area.begin(), by_area.end());
-          for (std::size_t i = 2; i < by_area.size(); ++i)
-            drop[by_area[i].second] = 1;
-        });
-      std::vector<std::array<unsigned int, 3>> manifold;
-      for (unsigned int f = 0; f < kept.size(); ++f)
-        if (!drop[f])
-          manifold.push_back(kept[f]);
-      report.non_manifold_faces = kept.size() - manifold.size();
-      kept.swap(manifold);
-    }
-    if (kept.empty())
+          drop[by_area[i].second] = 1;
+          ++report.non_manifold_faces;
+        }
+      });
+    if (std::count(drop.begin(), drop.end(), 0) == 0)
       throw InputError(source_name,
                        0,
                        "no faces left after removing "
@@ -235,23 +234,26 @@ namespace sulcus
 
     // Small components (connected through edges).
     {
-      const auto   h = sorted_half_edges(kept);
       DisjointSets sets(kept.size());
       for_each_edge(h,
                     [&](const std::size_t b, const std::size_t e)
                     {
-                      for (std::size_t i = b + 1; i < e; ++i)
-                        sets.join(h[b].face, h[i].face);
+                      live_faces(b, e);
+                      for (std::size_t i = 1; i < live.size(); ++i)
+                        sets.join(live[0], live[i]);
                     });
       std::vector<unsigned int> size(kept.size(), 0);
       for (unsigned int f = 0; f < kept.size(); ++f)
-        ++size[sets.find(f)];
+        if (!drop[f])
+          ++size[sets.find(f)];
       const unsigned int largest_root
         = std::max_element(size.begin(), size.end()) - size.begin();
       const unsigned int                       largest = size[largest_root];
       std::vector<std::array<unsigned int, 3>> big;
       for (unsigned int f = 0; f < kept.size(); ++f)
       {
+        if (drop[f])
+          continue;
         const unsigned int root = sets.find(f);
         const bool         keep
           = options.keep_largest_only
@@ -360,7 +362,7 @@ namespace sulcus
 
 
   void
-  TriangleMesh::orient()
+  TriangleMesh::orient(const bool outwards)
   {
     // Propagate one orientation across each edge-connected piece: two faces
     // sharing an edge agree when they run through it in opposite directions.
@@ -448,7 +450,11 @@ namespace sulcus
           dealii::cross_product_3d(points[t[1]] - points[t[0]],
                                    points[t[2]] - points[t[0]]));
       }
-      if (volume6 < 0)
+      // Or, when asked to keep the file's orientation, flip the minority.
+      unsigned int flipped = 0;
+      for (const unsigned int f : piece)
+        flipped += flip[f];
+      if (outwards ? volume6 < 0 : 2 * flipped > piece.size())
         for (const unsigned int f : piece)
           flip[f] ^= 1;
     }

@@ -63,6 +63,13 @@ namespace sulcus
       double min_component_fraction = 0.05;
       /** Keep exactly one component, the largest (ties: the first). */
       bool keep_largest_only = false;
+      /**
+       * Turn every component outwards (true), or only make its orientation
+       * consistent, keeping that of most of its faces in the file (false):
+       * for open patches, whose "outside" the file knows better, and for
+       * nested shells such as the inner wall of a tube.
+       */
+      bool orient_outwards = true;
     };
 
     /**
@@ -262,7 +269,7 @@ namespace sulcus
     split_pinched_vertices();
 
     void
-    orient();
+    orient(bool outwards);
 
     void
     build_adjacency();
