@@ -185,12 +185,20 @@ namespace sulcus
 
 
   double
-  convex_hull_area(const std::vector<dealii::Point<3>> &points)
+  area_of_triangles(const std::vector<std::array<dealii::Point<3>, 3>> &t)
   {
     double area = 0;
-    for (const auto &t : convex_hull_triangles(points))
-      area += 0.5 * dealii::cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
+    for (const auto &c : t)
+      area += 0.5 * dealii::cross_product_3d(c[1] - c[0], c[2] - c[0]).norm();
     return area;
+  }
+
+
+
+  double
+  convex_hull_area(const std::vector<dealii::Point<3>> &points)
+  {
+    return area_of_triangles(convex_hull_triangles(points));
   }
 
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 namespace sulcus
 {
@@ -94,7 +95,8 @@ namespace sulcus
 
     /**
      * Fits z = sum c_ab x^a y^b (a + b <= @p order) to the points
-     * @p neighbourhood of @p mesh in the frame (t1, t2, n) at vertex @p v,
+     * @p neighbourhood of @p mesh in the frame (t1, t2, n) at vertex @p v
+     * with unit normal @p n,
      * and evaluates the curvature of the graph at the origin. Coordinates
      * are scaled by the neighbourhood radius so that the normal equations
      * are well conditioned at every mesh size.
@@ -102,6 +104,7 @@ namespace sulcus
     bool
     fit_jet(const TriangleMesh              &mesh,
             const unsigned int               v,
+            const Vector                    &n,
             const std::vector<unsigned int> &neighbourhood,
             const int                        order,
             JetResult                       &result)
@@ -109,7 +112,6 @@ namespace sulcus
       const int n_terms = (order == 2) ? 6 : 10;
       if (int(neighbourhood.size()) < n_terms)
         return false;
-      const Vector n = mesh.vertex_normal(v);
       if (n.norm() == 0)
         return false;
       const auto [t1, t2] = tangent_frame(n);
@@ -206,12 +208,13 @@ namespace sulcus
       field.direction2.resize(nv);
       for (unsigned int v = 0; v < nv; ++v)
       {
-        JetResult r{};
-        bool      ok = false;
+        const Vector normal = mesh.vertex_normal(v);
+        JetResult    r{};
+        bool         ok = false;
         if (options.radius > 0)
         {
           mesh.collect_radius(v, options.radius, hood, marker);
-          ok = fit_jet(mesh, v, hood, order, r);
+          ok = fit_jet(mesh, v, normal, hood, order, r);
         }
         // Too few points (boundaries, tiny meshes): widen by rings, then
         // drop to a lower degree, before giving up on the vertex.
@@ -220,16 +223,15 @@ namespace sulcus
              ++rings)
         {
           mesh.collect_rings(v, rings, hood, marker);
-          ok = fit_jet(mesh, v, hood, order, r);
+          ok = fit_jet(mesh, v, normal, hood, order, r);
         }
         if (!ok && order == 3)
-          ok = fit_jet(mesh, v, hood, 2, r);
+          ok = fit_jet(mesh, v, normal, hood, 2, r);
         if (!ok)
         {
           ++field.reduced_fits;
-          r    = JetResult{};
-          r.d1 = tangent_frame(mesh.vertex_normal(v)).first;
-          r.d2 = tangent_frame(mesh.vertex_normal(v)).second;
+          r                    = JetResult{};
+          std::tie(r.d1, r.d2) = tangent_frame(normal);
         }
         field.mean[v]       = r.H;
         field.gauss[v]      = r.K;

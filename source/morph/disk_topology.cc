@@ -20,20 +20,18 @@ namespace sulcus
       return {mesh.vertices(), mesh.triangles()};
     }
 
-    /** Whether the edge (a, b) belongs to exactly one face. */
-    bool
-    boundary_edge(const TriangleMesh &mesh,
-                  const unsigned int  a,
-                  const unsigned int  b)
+    /**
+     * The point where the segment p-q crosses the plane x_axis = position
+     * (p and q on opposite sides).
+     */
+    dealii::Point<3>
+    plane_crossing(const dealii::Point<3> &p,
+                   const dealii::Point<3> &q,
+                   const unsigned int      axis,
+                   const double            position)
     {
-      unsigned int n          = 0;
-      const auto [begin, end] = mesh.vertex_faces(a);
-      for (auto f = begin; f != end; ++f)
-      {
-        const auto &t = mesh.face(*f);
-        n += (t[0] == b || t[1] == b || t[2] == b);
-      }
-      return n == 1;
+      const double sp = p[axis] - position, sq = q[axis] - position;
+      return p + sp / (sp - sq) * (q - p);
     }
 
     double
@@ -205,10 +203,9 @@ namespace sulcus
         std::vector<dealii::Point<3>> crossing;
         for (unsigned int k = 0; k < 3; ++k)
         {
-          const auto  &p = mesh.vertex(t[k]), &q = mesh.vertex(t[(k + 1) % 3]);
-          const double sp = p[axis] - position, sq = q[axis] - position;
-          if ((sp < 0) != (sq < 0))
-            crossing.push_back(p + sp / (sp - sq) * (q - p));
+          const auto &p = mesh.vertex(t[k]), &q = mesh.vertex(t[(k + 1) % 3]);
+          if ((p[axis] < position) != (q[axis] < position))
+            crossing.push_back(plane_crossing(p, q, axis, position));
         }
         if (crossing.size() == 2)
           length += crossing[0].distance(crossing[1]);
@@ -241,11 +238,11 @@ namespace sulcus
   std::vector<std::vector<unsigned int>>
   ordered_boundary_loops(const TriangleMesh &mesh)
   {
+    // Pinched vertices are split by TriangleMesh, so each boundary vertex
+    // starts exactly one boundary edge.
     std::unordered_map<unsigned int, unsigned int> next;
-    for (const auto &t : mesh.triangles())
-      for (unsigned int k = 0; k < 3; ++k)
-        if (boundary_edge(mesh, t[k], t[(k + 1) % 3]))
-          next[t[k]] = t[(k + 1) % 3];
+    for (const auto &[a, b] : mesh.boundary_edges())
+      next[a] = b;
     std::vector<std::vector<unsigned int>> loops;
     std::vector<char>                      used(mesh.n_vertices(), 0);
     for (unsigned int start = 0; start < mesh.n_vertices(); ++start)
@@ -352,9 +349,10 @@ namespace sulcus
       const auto it = crossing.find(key);
       if (it != crossing.end())
         return it->second;
-      const auto      &p = surface.vertices[a], &q = surface.vertices[b];
-      const double     sp = p[axis] - position, sq = q[axis] - position;
-      dealii::Point<3> x = p + sp / (sp - sq) * (q - p);
+      dealii::Point<3> x = plane_crossing(surface.vertices[a],
+                                          surface.vertices[b],
+                                          axis,
+                                          position);
       x[axis]            = position;
       out.vertices.push_back(x);
       return crossing[key] = out.vertices.size() - 1;

@@ -222,10 +222,8 @@ namespace sulcus
     g.hull_seconds
       = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
-    start = std::chrono::steady_clock::now();
-    for (const auto &t : hull)
-      g.hull_area
-        += 0.5 * dealii::cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
+    start       = std::chrono::steady_clock::now();
+    g.hull_area = area_of_triangles(hull);
     // A degenerate (collinear) surface has no hull area; it is its own hull.
     g.gyrification_index = (g.hull_area > 0) ? g.area / g.hull_area : 1.;
     g.sulcal_depth       = distance_to_hull(hull, mesh.vertices());

@@ -271,19 +271,15 @@ namespace sulcus
       kept.swap(big);
     }
 
-    // Renumber the vertices that are used.
+    // Renumber the vertices that are used, keeping the input order.
+    std::vector<char> used(surface.vertices.size(), 0);
+    for (const auto &t : kept)
+      for (const unsigned int v : t)
+        used[v] = 1;
     std::vector<unsigned int> new_number(surface.vertices.size(),
                                          dealii::numbers::invalid_unsigned_int);
-    for (auto &t : kept)
-      for (auto &v : t)
-      {
-        if (new_number[v] == dealii::numbers::invalid_unsigned_int)
-        {
-          new_number[v] = 0; // mark used; numbered below in input order
-        }
-      }
     for (unsigned int v = 0; v < surface.vertices.size(); ++v)
-      if (new_number[v] != dealii::numbers::invalid_unsigned_int)
+      if (used[v])
       {
         new_number[v] = points.size();
         points.push_back(surface.vertices[v]);
@@ -483,11 +479,14 @@ namespace sulcus
                     edges.emplace_back(h[b].lo, h[b].hi);
                     ++degree[h[b].lo];
                     ++degree[h[b].hi];
-                    if (e - b == 1)
-                      boundary.emplace_back(h[b].lo, h[b].hi);
+                    if (e - b == 1) // in the direction of its face
+                      boundary.push_back(h[b].forward
+                                           ? std::make_pair(h[b].lo, h[b].hi)
+                                           : std::make_pair(h[b].hi, h[b].lo));
                   });
     edge_count          = edges.size();
     boundary_edge_count = boundary.size();
+    boundary_half_edges = boundary;
 
     neighbour_start.assign(nv + 1, 0);
     for (unsigned int v = 0; v < nv; ++v)

@@ -1,11 +1,13 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/vertex_field_output.h>
+#include <sulcus/output/surface_writer.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 namespace sulcus
 {
@@ -33,77 +35,6 @@ namespace sulcus
         throw InputError(filename, 0, "cannot write this file");
       out << std::setprecision(9);
       return out;
-    }
-
-    void
-    write_vtu(const TriangleMesh &mesh,
-              const VertexFields &fields,
-              std::ostream       &out)
-    {
-      out << "<?xml version=\"1.0\"?>\n"
-          << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-             "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-          << "<Piece NumberOfPoints=\"" << mesh.n_vertices()
-          << "\" NumberOfCells=\"" << mesh.n_faces() << "\">\n"
-          << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-             "format=\"ascii\">\n";
-      for (const auto &p : mesh.vertices())
-        out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-      out << "</DataArray></Points>\n<Cells>\n"
-          << "<DataArray type=\"Int64\" Name=\"connectivity\" "
-             "format=\"ascii\">\n";
-      for (const auto &t : mesh.triangles())
-        out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-      out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-             "format=\"ascii\">\n";
-      for (unsigned int f = 1; f <= mesh.n_faces(); ++f)
-        out << 3 * f << '\n';
-      out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-             "format=\"ascii\">\n";
-      for (unsigned int f = 0; f < mesh.n_faces(); ++f)
-        out << "5\n";
-      out << "</DataArray>\n</Cells>\n<PointData>\n";
-      for (const auto &[name, values] : fields.scalars)
-      {
-        out << "<DataArray type=\"Float64\" Name=\"" << name
-            << "\" format=\"ascii\">\n";
-        for (const double x : *values)
-          out << x << '\n';
-        out << "</DataArray>\n";
-      }
-      for (const auto &[name, values] : fields.vectors)
-      {
-        out << "<DataArray type=\"Float64\" Name=\"" << name
-            << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const auto &x : *values)
-          out << x[0] << ' ' << x[1] << ' ' << x[2] << '\n';
-        out << "</DataArray>\n";
-      }
-      out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-    }
-
-    void
-    write_ply(const TriangleMesh &mesh,
-              const VertexFields &fields,
-              std::ostream       &out)
-    {
-      out << "ply\nformat ascii 1.0\ncomment written by sulcus-morph\n"
-          << "element vertex " << mesh.n_vertices()
-          << "\nproperty double x\nproperty double y\nproperty double z\n";
-      for (const auto &f : fields.scalars)
-        out << "property double " << f.first << '\n';
-      out << "element face " << mesh.n_faces()
-          << "\nproperty list uchar int vertex_indices\nend_header\n";
-      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
-      {
-        const auto &p = mesh.vertex(v);
-        out << p[0] << ' ' << p[1] << ' ' << p[2];
-        for (const auto &f : fields.scalars)
-          out << ' ' << (*f.second)[v];
-        out << '\n';
-      }
-      for (const auto &t : mesh.triangles())
-        out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
     }
 
     void
@@ -153,9 +84,19 @@ namespace sulcus
                          + "' (known: .vtu .ply .csv .off)");
     std::ofstream out = open_for_writing(filename);
     if (ext == ".vtu")
-      write_vtu(mesh, fields, out);
+    {
+      std::vector<unsigned int> connectivity;
+      connectivity.reserve(3 * mesh.n_faces());
+      for (const auto &t : mesh.triangles())
+        connectivity.insert(connectivity.end(), t.begin(), t.end());
+      write_vtu(out, mesh.vertices(), connectivity, 3, 5, fields);
+    }
     else if (ext == ".ply")
-      write_ply(mesh, fields, out);
+      write_ply(out,
+                mesh.vertices(),
+                mesh.triangles(),
+                "written by sulcus-morph",
+                fields);
     else if (ext == ".off")
       write_off(mesh, out); // geometry only
     else
@@ -189,35 +130,32 @@ namespace sulcus
       throw InputError(filename,
                        0,
                        "a PNG file name must not contain a single quote");
-    if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-      return false;
-    const std::string data = filename + ".dat", script = filename + ".gp";
+    std::ostringstream data;
+    data << std::setprecision(9);
+    for (const auto &[name, h] : curves)
     {
-      std::ofstream out = open_for_writing(data);
-      for (const auto &[name, h] : curves)
-      {
-        for (unsigned int i = 0; i < h.count.size(); ++i)
-          out << 0.5 * (h.bin_lo(i) + h.bin_hi(i)) << ' ' << h.probability[i]
-              << '\n';
-        out << "\n\n";
-      }
+      for (unsigned int i = 0; i < h.count.size(); ++i)
+        data << 0.5 * (h.bin_lo(i) + h.bin_hi(i)) << ' ' << h.probability[i]
+             << '\n';
+      data << "\n\n";
     }
-    {
-      std::ofstream out = open_for_writing(script);
-      out << "set terminal png size 900,600\nset output '" << filename
-          << "'\nset title '" << without_quotes(title)
-          << "' noenhanced\nset xlabel '" << x_label
-          << "' noenhanced\nset ylabel 'probability'\n"
-          << "set key top left noenhanced\nset grid\nplot ";
-      for (unsigned int c = 0; c < curves.size(); ++c)
-        out << (c ? ", " : "") << "'" << data << "' index " << c
-            << " with steps lw 2 title '" << curves[c].first << "'";
-      out << '\n';
-    }
-    const bool ok
-      = std::system(("gnuplot '" + script + "' 2> /dev/null").c_str()) == 0;
-    std::remove(data.c_str());
-    std::remove(script.c_str());
-    return ok;
+    return run_gnuplot(filename,
+                       data.str(),
+                       [&](const std::string &file)
+                       {
+                         std::ostringstream out;
+                         out << "set terminal png size 900,600\nset output '"
+                             << filename << "'\nset title '"
+                             << without_quotes(title)
+                             << "' noenhanced\nset xlabel '" << x_label
+                             << "' noenhanced\nset ylabel 'probability'\n"
+                             << "set key top left noenhanced\nset grid\nplot ";
+                         for (unsigned int c = 0; c < curves.size(); ++c)
+                           out << (c ? ", " : "") << "'" << file << "' index "
+                               << c << " with steps lw 2 title '"
+                               << curves[c].first << "'";
+                         out << '\n';
+                         return out.str();
+                       });
   }
 } // namespace sulcus

@@ -2,6 +2,7 @@
 
 #include <sulcus/geometry/convex_hull.h>
 #include <sulcus/output/deformed_surface.h>
+#include <sulcus/output/surface_writer.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 namespace sulcus
 {
@@ -291,46 +293,23 @@ namespace sulcus
   {
     std::ofstream out(filename);
     out.precision(10);
+    std::vector<Point<3>> points_3d;
+    for (const auto &p : points)
+      points_3d.emplace_back(p[0], p[1], dim == 3 ? p[dim - 1] : 0.);
     if constexpr (dim == 2)
     {
-      out << "<?xml version=\"1.0\"?>\n"
-          << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-             "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-          << "<Piece NumberOfPoints=\"" << points.size()
-          << "\" NumberOfCells=\"" << faces.size() << "\">\n"
-          << "<Points>\n<DataArray type=\"Float64\" "
-             "NumberOfComponents=\"3\" format=\"ascii\">\n";
-      for (const auto &p : points)
-        out << p[0] << ' ' << p[1] << " 0\n";
-      out << "</DataArray>\n</Points>\n<Cells>\n"
-          << "<DataArray type=\"Int64\" Name=\"connectivity\" "
-             "format=\"ascii\">\n";
+      std::vector<unsigned int> connectivity;
       for (const auto &f : faces)
-        out << f[0] << ' ' << f[1] << '\n';
-      out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-             "format=\"ascii\">\n";
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        out << 2 * (i + 1) << '\n';
-      out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-             "format=\"ascii\">\n";
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        out << "3\n";
-      out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
-             "</VTKFile>\n";
+        connectivity.insert(connectivity.end(), {f[0], f[1]});
+      write_vtu(out, points_3d, connectivity, 2, 3);
     }
     else
     {
-      out << "ply\nformat ascii 1.0\ncomment sulcus deformed outer "
-             "surface\nelement vertex "
-          << points.size()
-          << "\nproperty double x\nproperty double y\nproperty double z\n"
-          << "element face " << 2 * faces.size()
-          << "\nproperty list uchar int vertex_indices\nend_header\n";
-      for (const auto &p : points)
-        out << p[0] << ' ' << p[1] << ' ' << p[dim - 1] << '\n';
+      std::vector<std::array<unsigned int, 3>> triangles;
       for (const auto &f : faces)
         for (const auto &t : split(f))
-          out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+          triangles.push_back(t);
+      write_ply(out, points_3d, triangles, "sulcus deformed outer surface");
     }
   }
 
@@ -341,27 +320,23 @@ namespace sulcus
   DeformedSurface<dim>::write_png(const std::string &filename,
                                   const std::string &title) const
   {
-    if (dim != 2 || std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    if (dim != 2)
       return false;
-    const std::string data = filename + ".dat";
-    {
-      std::ofstream out(data);
-      for (const auto &f : faces)
-        out << points[f[0]][0] << ' ' << points[f[0]][1] << '\n'
-            << points[f[1]][0] << ' ' << points[f[1]][1] << "\n\n";
-    }
-    const std::string script = filename + ".gp";
-    {
-      std::ofstream out(script);
-      out << "set terminal png size 900,900\n"
-          << "set output '" << filename << "'\n"
-          << "set size ratio -1\nunset key\nset title '" << title << "'\n"
-          << "plot '" << data << "' with lines lw 2 lc rgb '#8b1a1a'\n";
-    }
-    const bool ok = std::system(("gnuplot '" + script + "'").c_str()) == 0;
-    std::remove(data.c_str());
-    std::remove(script.c_str());
-    return ok;
+    std::ostringstream data;
+    data.precision(10);
+    for (const auto &f : faces)
+      data << points[f[0]][0] << ' ' << points[f[0]][1] << '\n'
+           << points[f[1]][0] << ' ' << points[f[1]][1] << "\n\n";
+    return run_gnuplot(filename,
+                       data.str(),
+                       [&](const std::string &file)
+                       {
+                         return "set terminal png size 900,900\nset output '"
+                                + filename
+                                + "'\nset size ratio -1\nunset key\nset title '"
+                                + title + "'\nplot '" + file
+                                + "' with lines lw 2 lc rgb '#8b1a1a'\n";
+                       });
   }
 
 

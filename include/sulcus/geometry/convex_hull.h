@@ -18,6 +18,10 @@ namespace sulcus
   std::vector<std::array<dealii::Point<3>, 3>>
   convex_hull_triangles(const std::vector<dealii::Point<3>> &points);
 
+  /** Total area of a list of triangles (such as a hull). */
+  double
+  area_of_triangles(const std::vector<std::array<dealii::Point<3>, 3>> &t);
+
   /** Area of the convex hull of @p points. */
   double
   convex_hull_area(const std::vector<dealii::Point<3>> &points);

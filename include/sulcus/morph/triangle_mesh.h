@@ -186,6 +186,16 @@ namespace sulcus
       return boundary_edge_count;
     }
 
+    /**
+     * The edges with one face, each (a, b) in the direction its face runs
+     * through it.
+     */
+    const std::vector<std::pair<unsigned int, unsigned int>> &
+    boundary_edges() const
+    {
+      return boundary_half_edges;
+    }
+
     /** Number of closed loops of boundary edges. */
     unsigned int
     n_boundary_loops() const
@@ -283,6 +293,7 @@ namespace sulcus
     std::vector<unsigned int> neighbour_start, neighbour_list;
     std::vector<unsigned int> face_start, face_list;
     std::vector<char>         boundary_vertex;
+    std::vector<std::pair<unsigned int, unsigned int>> boundary_half_edges;
 
     unsigned int edge_count          = 0;
     unsigned int boundary_edge_count = 0;

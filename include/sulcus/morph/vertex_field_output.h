@@ -5,23 +5,15 @@
 
 #include <sulcus/morph/surface_statistics.h>
 #include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/output/surface_writer.h>
 
 #include <string>
 #include <vector>
 
 namespace sulcus
 {
-  /**
-   * Per-vertex data to write with a surface: named scalar columns and named
-   * tangent vector fields (the latter only in VTU).
-   */
-  struct VertexFields
-  {
-    std::vector<std::pair<std::string, const std::vector<double> *>> scalars;
-    std::vector<
-      std::pair<std::string, const std::vector<dealii::Tensor<1, 3>> *>>
-      vectors;
-  };
+  /** Per-vertex data to write with a surface (vectors only in VTU). */
+  using VertexFields = PointData;
 
   /**
    * Writes @p mesh with @p fields, the format chosen by the extension:
