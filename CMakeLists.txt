@@ -36,6 +36,13 @@ set_target_properties(sulcus_lib PROPERTIES OUTPUT_NAME sulcus)
 find_package(ZLIB REQUIRED)
 target_link_libraries(sulcus_lib ZLIB::ZLIB)
 
+# CHOLMOD (SuiteSparse, which deal.II depends on) factorises the Laplacians
+# of the disk maps.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(sulcus_lib PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(sulcus_lib ${CHOLMOD_LIBRARY})
+
 add_executable(sulcus apps/sulcus.cc)
 target_link_libraries(sulcus sulcus_lib)
 deal_ii_setup_target(sulcus)

@@ -139,6 +139,15 @@ namespace sulcus
 
 
 
+  JsonObject &
+  JsonObject::merge(const JsonObject &other)
+  {
+    members.insert(members.end(), other.members.begin(), other.members.end());
+    return *this;
+  }
+
+
+
   std::string
   JsonObject::str() const
   {

@@ -176,6 +176,27 @@ namespace sulcus
               std::lround(255 * light * colour[k]));
         }
     }
+    // Polylines on top, three pixels wide, sampled at half-pixel steps.
+    for (const auto &line : options.polylines)
+      for (std::size_t k = 0; k + 1 < line.size(); ++k)
+      {
+        const auto   a = screen(line[k]), b = screen(line[k + 1]);
+        const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+        const int    steps  = 1 + int(2 * length);
+        for (int s = 0; s <= steps; ++s)
+        {
+          const double x = a[0] + (b[0] - a[0]) * s / steps,
+                       y = a[1] + (b[1] - a[1]) * s / steps;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              const int px = int(x) + dx, py = int(y) + dy;
+              if (px >= 0 && py >= 0 && px < int(w) && py < int(h))
+                for (unsigned int c = 0; c < 3; ++c)
+                  rgb[3 * (py * w + px) + c] = 0;
+            }
+        }
+      }
     write_png(filename, w, h, rgb);
   }
 } // namespace sulcus

@@ -44,6 +44,10 @@ namespace sulcus
     JsonObject &
     add(const std::string &key, const JsonObject &object);
 
+    /** Appends the members of @p other (a flat union of two objects). */
+    JsonObject &
+    merge(const JsonObject &other);
+
     /** The object as one line of text. */
     std::string
     str() const;

@@ -23,6 +23,8 @@ namespace sulcus
     unsigned int width  = 900;
     unsigned int height = 700;
     double       lo = -1, hi = 1;
+    /** Curves drawn on top in black, e.g. landmarks on a disk map. */
+    std::vector<std::vector<dealii::Point<3>>> polylines;
   };
 
   void

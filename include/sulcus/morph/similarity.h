@@ -1,0 +1,87 @@
+#ifndef sulcus_morph_similarity_h
+#define sulcus_morph_similarity_h
+
+#include <sulcus/morph/disk_map.h>
+
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  /**
+   * Finds the triangle of a planar mesh that contains a point, through a
+   * uniform grid of buckets over the mesh's bounding box (about one
+   * triangle per bucket). A point outside every triangle (the disk's
+   * polygonal boundary lies inside the circle) gets the nearest one, with
+   * barycentric coordinates clamped onto it.
+   */
+  class PlanarLocator
+  {
+  public:
+    PlanarLocator(const Triangles &faces, const PlanarMap &z);
+
+    /** Triangle and barycentric coordinates at @p p. */
+    std::pair<unsigned int, std::array<double, 3>>
+    locate(const Complex &p) const;
+
+  private:
+    const Triangles          &faces;
+    const PlanarMap          &z;
+    Complex                   lower;
+    double                    cell;
+    unsigned int              nx, ny;
+    std::vector<unsigned int> start, items;
+
+    /** Barycentric coordinates and squared distance to face @p f. */
+    double
+    distance_to(unsigned int f, const Complex &p, std::array<double, 3> &l) const;
+  };
+
+  enum class Interpolation
+  {
+    barycentric,
+    nearest
+  };
+
+  Interpolation
+  parse_interpolation(const std::string &name);
+
+  /**
+   * The field of the second surface (vertex values @p field on its disk
+   * @p z) at the points @p at: linear in the containing triangle, or the
+   * value of its nearest corner.
+   */
+  std::vector<double>
+  interpolate_field(const PlanarLocator       &locator,
+                    const Triangles           &faces,
+                    const std::vector<double> &field,
+                    const PlanarMap           &at,
+                    Interpolation              interpolation);
+
+  /** s_p = 1 - ||a - b||_p / (2 m^(1/p)) for p = 1, 2 and infinity. */
+  struct SimilarityIndices
+  {
+    double p1 = 0, p2 = 0, pinf = 0;
+  };
+
+  /** Eq. (4) of Yin et al. for fields with values in [-1, 1]. */
+  SimilarityIndices
+  similarity_indices(const std::vector<double> &a, const std::vector<double> &b);
+
+  /**
+   * The same indices with the second map turned by random rotations, half
+   * of them also reflected (z -> conj z), averaged over @p samples: what
+   * two unrelated fields with the same distributions score.
+   */
+  SimilarityIndices
+  null_baseline(const PlanarLocator       &locator,
+                const Triangles           &faces,
+                const std::vector<double> &field_b,
+                const std::vector<double> &field_a,
+                const PlanarMap           &at,
+                Interpolation              interpolation,
+                unsigned int               samples,
+                unsigned int               seed);
+} // namespace sulcus
+
+#endif

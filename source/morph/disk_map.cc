@@ -1,0 +1,754 @@
+#include <sulcus/base/input_error.h>
+#include <sulcus/base/nelder_mead.h>
+#include <sulcus/morph/disk_map.h>
+#include <sulcus/morph/disk_topology.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace sulcus
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+
+    double
+    seconds_since(const Clock::time_point start)
+    {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    }
+
+    /** mu from the first fundamental form of a map from the plane. */
+    Complex
+    metric_beltrami(const double E, const double F, const double G)
+    {
+      const double denominator = E + G + 2 * std::sqrt(std::max(E * G - F * F, 0.));
+      return denominator > 0 ? Complex(E - G, 2 * F) / denominator : 0.;
+    }
+
+    double
+    mean_abs(const std::vector<Complex> &mu)
+    {
+      double sum = 0;
+      for (const auto &m : mu)
+        sum += std::abs(m);
+      return mu.empty() ? 0 : sum / mu.size();
+    }
+
+    /** The vertices of the single boundary loop, after the checks. */
+    std::vector<unsigned int>
+    checked_boundary(const TriangleMesh &mesh)
+    {
+      const auto fail = [&](const std::string &what) {
+        throw InputError(mesh.source(),
+                         0,
+                         "cannot map this surface to a disk: " + what);
+      };
+      if (mesh.n_boundary_loops() != 1 || mesh.n_components() != 1
+          || mesh.genus() != 0)
+        fail("it must be one piece with one boundary loop and no handle "
+             "(it has " + std::to_string(mesh.n_components())
+             + " component(s), " + std::to_string(mesh.n_boundary_loops())
+             + " boundary loop(s), genus " + std::to_string(mesh.genus())
+             + ")");
+      const double mean_area = mesh.area() / mesh.n_faces();
+      for (unsigned int f = 0; f < mesh.n_faces(); ++f)
+        if (!(0.5 * mesh.face_area_normal(f).norm() > 1e-12 * mean_area))
+          fail("face " + std::to_string(f) + " has (nearly) zero area");
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+        if (mesh.on_boundary(v)
+            && mesh.vertex_faces(v).second - mesh.vertex_faces(v).first == 1)
+          fail("boundary vertex " + std::to_string(mesh.input_index(v))
+               + " has a single face (remove such ears first)");
+      return ordered_boundary_loops(mesh)[0];
+    }
+
+    std::vector<std::array<double, 2>>
+    to_pairs(const PlanarMap &z, const std::vector<unsigned int> &vertices)
+    {
+      std::vector<std::array<double, 2>> values(vertices.size());
+      for (std::size_t k = 0; k < vertices.size(); ++k)
+        values[k] = {{z[vertices[k]].real(), z[vertices[k]].imag()}};
+      return values;
+    }
+
+    PlanarMap
+    to_complex(const std::vector<std::array<double, 2>> &xy)
+    {
+      PlanarMap z(xy.size());
+      for (std::size_t v = 0; v < xy.size(); ++v)
+        z[v] = Complex(xy[v][0], xy[v][1]);
+      return z;
+    }
+
+    /**
+     * The boundary on the unit circle by arc length, counter-clockwise in
+     * the order of the loop (the faces then keep their orientation).
+     */
+    PlanarMap
+    boundary_on_circle(const TriangleMesh              &mesh,
+                       const std::vector<unsigned int> &loop)
+    {
+      std::vector<double> s(loop.size() + 1, 0.);
+      for (std::size_t k = 0; k < loop.size(); ++k)
+        s[k + 1] = s[k]
+                   + mesh.vertex(loop[k]).distance(
+                       mesh.vertex(loop[(k + 1) % loop.size()]));
+      PlanarMap z(mesh.n_vertices(), 0.);
+      for (std::size_t k = 0; k < loop.size(); ++k)
+        z[loop[k]] = std::polar(1., 2 * M_PI * s[k] / s.back());
+      return z;
+    }
+
+    void
+    note_untangled(DiskMap &result, const unsigned int moved)
+    {
+      result.untangled_vertices = std::max(result.untangled_vertices, moved);
+    }
+
+    /**
+     * The north-pole step: in the upper half-plane the boundary is the real
+     * axis, so a map whose interior is conformal comes from a linear solve
+     * with only Im = 0 on the boundary. Vertices near the puncture z = 1
+     * keep their Cayley images; they are put right by the south-pole step.
+     */
+    PlanarMap
+    north_pole_step(const TriangleMesh              &mesh,
+                    const std::vector<unsigned int> &loop,
+                    const std::vector<FaceMatrix>   &laplacian,
+                    PlanarMap                        z,
+                    DiskMap                         &result)
+    {
+      const unsigned int n     = mesh.n_vertices();
+      const auto        &faces = mesh.triangles();
+      // Put the puncture at the boundary edge where the harmonic map is
+      // closest to conformal, so the badly resolved far field is benign.
+      const auto          mu = beltrami_coefficients(faces, z, mesh.vertices());
+      std::vector<double> mu_vertex(n, 0.), weight(n, 0.);
+      for (unsigned int f = 0; f < faces.size(); ++f)
+        for (const unsigned int v : faces[f])
+          mu_vertex[v] += std::abs(mu[f]), weight[v] += 1;
+      std::size_t least = 0;
+      double      lowest = 1e300;
+      for (std::size_t k = 0; k < loop.size(); ++k)
+      {
+        const unsigned int a = loop[k], b = loop[(k + 1) % loop.size()];
+        const double value = mu_vertex[a] / weight[a] + mu_vertex[b] / weight[b];
+        if (value < lowest)
+          lowest = value, least = k;
+      }
+      const double angle
+        = std::arg(z[loop[least]]
+                   + z[loop[(least + 1) % loop.size()]]);
+      for (auto &w : z)
+        w *= std::polar(1., -angle);
+      PlanarMap g(n);
+      for (unsigned int v = 0; v < n; ++v)
+        g[v] = Complex(0, 1) * (1. + z[v]) / (1. - z[v]);
+
+      std::vector<unsigned int> by_closeness(n);
+      std::iota(by_closeness.begin(), by_closeness.end(), 0);
+      std::sort(by_closeness.begin(), by_closeness.end(), [&](auto a, auto b) {
+        return z[a].real() > z[b].real();
+      });
+      const unsigned int count
+        = std::max<unsigned int>(std::lround(n / 5.), std::min(100u, n));
+      std::vector<unsigned int> fixed_x;
+      for (unsigned int k = 0; k < count && k < n; ++k)
+        if (!mesh.on_boundary(by_closeness[k]))
+          fixed_x.push_back(by_closeness[k]);
+      unsigned int leftmost = loop[0], rightmost = loop[0];
+      for (const unsigned int v : loop)
+      {
+        if (g[v].real() < g[leftmost].real())
+          leftmost = v;
+        if (g[v].real() > g[rightmost].real())
+          rightmost = v;
+      }
+      fixed_x.push_back(leftmost);
+      if (rightmost != leftmost)
+        fixed_x.push_back(rightmost);
+      std::vector<unsigned int> fixed_y = fixed_x;
+      for (const unsigned int v : loop)
+        if (v != leftmost && v != rightmost)
+          fixed_y.push_back(v);
+
+      // The Beltrami solver's matrix for mu = mu(g -> surface) is the
+      // cotangent Laplacian of the surface (see compute_disk_map()).
+      const auto &matrices = laplacian;
+      PlanarMap on_axis = g;
+      for (const unsigned int v : loop)
+        on_axis[v] = Complex(g[v].real(), 0);
+      FixedPatternSolver solve_x(faces, n, fixed_x), solve_y(faces, n, fixed_y);
+      solve_x.factorise(matrices);
+      solve_y.factorise(matrices);
+      const auto x = solve_x.solve(to_pairs(g, fixed_x));
+      const auto y = solve_y.solve(to_pairs(on_axis, fixed_y));
+      result.seconds_solver += solve_x.seconds_analyse
+                               + solve_x.seconds_factorise
+                               + solve_x.seconds_solve + solve_y.seconds_analyse
+                               + solve_y.seconds_factorise
+                               + solve_y.seconds_solve;
+      PlanarMap disk(n);
+      for (unsigned int v = 0; v < n; ++v)
+      {
+        const Complex w(x[v][0], y[v][1]);
+        disk[v] = (w - Complex(0, 1)) / (w + Complex(0, 1));
+      }
+      return disk;
+    }
+
+    /**
+     * The south-pole iterations: reflect the disk map across the circle
+     * (z -> 1 / conj(z)) into a double cover of the sphere, fix the
+     * vertices near infinity (the reflections of those near the centre),
+     * and solve for the map whose Beltrami coefficient undoes the
+     * distortion everywhere else, the reflected copy carrying the
+     * reflected coefficient conj(mu) (z / conj z)^2; then put the boundary
+     * back onto the circle with one more Beltrami solve.
+     */
+    PlanarMap
+    south_pole_iterations(const TriangleMesh              &mesh,
+                          const std::vector<unsigned int> &loop,
+                          const std::vector<FaceMatrix>   &laplacian,
+                          PlanarMap                        z,
+                          const DiskMapOptions            &options,
+                          const FixedPatternSolver        &boundary_solver,
+                          DiskMap                         &result)
+    {
+      const unsigned int n     = mesh.n_vertices();
+      const auto        &faces = mesh.triangles();
+      std::vector<unsigned int> mirror(n);
+      unsigned int              n_filled = n;
+      for (unsigned int v = 0; v < n; ++v)
+        mirror[v] = mesh.on_boundary(v) ? v : n_filled++;
+      Triangles filled = faces;
+      for (const auto &t : faces)
+        filled.push_back({{mirror[t[0]], mirror[t[2]], mirror[t[1]]}});
+      // The mirrored copy carries the reflected Beltrami coefficient,
+      // conj(mu) (z / conj z)^2, whose solver matrix is again the
+      // cotangent Laplacian of the (mirrored) surface triangle: the double
+      // cover is the surface glued to its mirror image along the boundary.
+      std::vector<FaceMatrix> filled_laplacian = laplacian;
+      for (const auto &k : laplacian)
+        filled_laplacian.push_back({{k[0], k[2], k[1], k[5], k[4], k[3]}});
+
+      std::unique_ptr<FixedPatternSolver> filled_solver;
+      std::vector<unsigned int>           fixed_far;
+      PlanarMap                           best = z;
+      double energy = mean_abs(beltrami_coefficients(faces, z, mesh.vertices()));
+      for (unsigned int iteration = 0; iteration < options.max_iterations;
+           ++iteration)
+      {
+        // Move the centre of the face nearest the origin to the origin, so
+        // that no vertex is reflected to infinity (a Möbius map keeps the
+        // map conformal).
+        std::size_t nearest = 0;
+        const auto  centroid = [&](std::size_t f) {
+          return (z[faces[f][0]] + z[faces[f][1]] + z[faces[f][2]]) / 3.;
+        };
+        for (std::size_t f = 1; f < faces.size(); ++f)
+          if (std::abs(centroid(f)) < std::abs(centroid(nearest)))
+            nearest = f;
+        const Complex shift = centroid(nearest);
+        for (auto &w : z)
+          w = disk_automorphism(w, shift);
+
+        PlanarMap domain(n_filled);
+        for (unsigned int v = 0; v < n; ++v)
+        {
+          domain[v]         = z[v];
+          domain[mirror[v]] = mesh.on_boundary(v) ? z[v] : 1. / std::conj(z[v]);
+        }
+        // The vertices pinned are those nearest infinity now; keeping an
+        // earlier iteration's set (to reuse the symbolic factorisation)
+        // pins vertices that have moved away from it, and the iterations
+        // then diverge on real brains.
+        {
+          std::vector<unsigned int> order(n_filled);
+          std::iota(order.begin(), order.end(), 0);
+          const unsigned int count = std::min<unsigned int>(
+            std::max<unsigned int>(std::lround(n_filled / 100.),
+                                   std::min(100u, n)),
+            n_filled - 1);
+          std::partial_sort(order.begin(),
+                            order.begin() + count,
+                            order.end(),
+                            [&](auto a, auto b) {
+                              return std::abs(domain[a]) > std::abs(domain[b]);
+                            });
+          fixed_far.assign(order.begin(), order.begin() + count);
+          if (filled_solver)
+            result.seconds_solver += filled_solver->seconds_analyse
+                                     + filled_solver->seconds_factorise
+                                     + filled_solver->seconds_solve;
+          filled_solver
+            = std::make_unique<FixedPatternSolver>(filled, n_filled, fixed_far);
+        }
+        filled_solver->factorise(filled_laplacian);
+        const auto mapped = filled_solver->solve(to_pairs(domain, fixed_far));
+
+        PlanarMap inner(n);
+        Complex   centre = 0;
+        for (unsigned int v = 0; v < n; ++v)
+          centre += (inner[v] = Complex(mapped[v][0], mapped[v][1]));
+        centre /= double(n);
+        double radius = 0;
+        for (auto &w : inner)
+          radius = std::max(radius, std::abs(w -= centre));
+        if (radius > 1)
+          for (auto &w : inner)
+            w /= radius;
+        PlanarMap on_circle = inner;
+        for (const unsigned int v : loop)
+          on_circle[v] /= std::abs(on_circle[v]);
+        PlanarMap next
+          = to_complex(boundary_solver.solve(to_pairs(on_circle, loop)));
+        for (const auto &w : next)
+          if (!std::isfinite(w.real()) || !std::isfinite(w.imag()))
+            return best;
+        note_untangled(result, untangle(mesh, next, {}, result.seconds_solver));
+        const double next_energy
+          = mean_abs(beltrami_coefficients(faces, next, mesh.vertices()));
+        result.mean_abs_mu_history.push_back(next_energy);
+        z = next;
+        if (next_energy < energy)
+          best = next;
+        const bool converged = std::abs(next_energy - energy) < options.tolerance;
+        energy = std::min(energy, next_energy);
+        if (converged)
+          break;
+      }
+      if (filled_solver)
+        result.seconds_solver += filled_solver->seconds_analyse
+                                 + filled_solver->seconds_factorise
+                                 + filled_solver->seconds_solve;
+      return best;
+    }
+  } // namespace
+
+
+
+  /**
+   * Untangles flipped triangles of a planar map. Folds in the surface
+   * (typically where a hole was filled with a fan or a handle was cut)
+   * can make the discrete conformal map flip a few triangles; the
+   * vertices of those triangles and their neighbours up to a few rings
+   * are placed again by Tutte's barycentric map with the rest of the
+   * disk fixed, which embeds the patch when its rim is star-shaped, with
+   * more rings on each attempt. Returns the number of vertices moved.
+   */
+unsigned int
+untangle(const TriangleMesh              &mesh,
+         PlanarMap                       &z,
+         const std::vector<unsigned int> &also_fixed,
+         double                          &solver_seconds)
+{
+    const auto &faces = mesh.triangles();
+    const auto  flipped = [&]() {
+      std::vector<unsigned int> f;
+      for (unsigned int i = 0; i < faces.size(); ++i)
+        if (!(signed_area2(z[faces[i][0]], z[faces[i][1]], z[faces[i][2]]) > 0))
+          f.push_back(i);
+      return f;
+    };
+    unsigned int moved = 0;
+    for (unsigned int attempt = 1; attempt <= 8; ++attempt)
+    {
+      const auto bad = flipped();
+      if (bad.empty())
+        break;
+      std::vector<char> free(mesh.n_vertices(), 0);
+      for (const unsigned int f : bad)
+        for (const unsigned int v : faces[f])
+          free[v] = 1;
+      for (unsigned int ring = 0; ring < attempt; ++ring)
+      {
+        std::vector<char> grown = free;
+        for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+          if (free[v])
+            for (auto [w, end] = mesh.neighbours(v); w != end; ++w)
+              grown[*w] = 1;
+        free.swap(grown);
+      }
+      for (const unsigned int v : also_fixed)
+        free[v] = 0;
+      std::vector<unsigned int> fixed;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+        if (!free[v] || mesh.on_boundary(v))
+          fixed.push_back(v);
+      if (fixed.size() == mesh.n_vertices())
+        break;
+      FixedPatternSolver solver(faces, mesh.n_vertices(), fixed);
+      solver.factorise(uniform_face_matrices(faces));
+      z = to_complex(solver.solve(to_pairs(z, fixed)));
+      moved = mesh.n_vertices() - fixed.size();
+      solver_seconds += solver.seconds_analyse
+                               + solver.seconds_factorise
+                               + solver.seconds_solve;
+    }
+    return moved;
+  }
+
+
+
+
+  std::vector<Complex>
+  beltrami_coefficients(const Triangles                     &faces,
+                        const PlanarMap                     &domain,
+                        const std::vector<dealii::Point<3>> &target)
+  {
+    std::vector<Complex> mu(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto   &t  = faces[f];
+      const Complex e1 = domain[t[1]] - domain[t[0]],
+                    e2 = domain[t[2]] - domain[t[0]];
+      const double det = e1.real() * e2.imag() - e1.imag() * e2.real();
+      if (det == 0)
+        continue;
+      const auto E1 = target[t[1]] - target[t[0]],
+                 E2 = target[t[2]] - target[t[0]];
+      const auto fu = (E1 * e2.imag() - E2 * e1.imag()) / det;
+      const auto fv = (E2 * e1.real() - E1 * e2.real()) / det;
+      mu[f] = metric_beltrami(fu * fu, fu * fv, fv * fv);
+    }
+    return mu;
+  }
+
+
+
+  std::vector<Complex>
+  beltrami_coefficients(const Triangles &faces,
+                        const PlanarMap &domain,
+                        const PlanarMap &target)
+  {
+    std::vector<Complex> mu(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto   &t  = faces[f];
+      const Complex e1 = domain[t[1]] - domain[t[0]],
+                    e2 = domain[t[2]] - domain[t[0]];
+      const double det = e1.real() * e2.imag() - e1.imag() * e2.real();
+      if (det == 0)
+        continue;
+      const Complex E1 = target[t[1]] - target[t[0]],
+                    E2 = target[t[2]] - target[t[0]];
+      const Complex fu = (E1 * e2.imag() - E2 * e1.imag()) / det;
+      const Complex fv = (E2 * e1.real() - E1 * e2.real()) / det;
+      const Complex fz = 0.5 * (fu - Complex(0, 1) * fv),
+                    fzbar = 0.5 * (fu + Complex(0, 1) * fv);
+      mu[f] = std::abs(fz) > 0 ? fzbar / fz : Complex(1e300, 0);
+    }
+    return mu;
+  }
+
+
+
+  std::vector<FaceMatrix>
+  beltrami_face_matrices(const Triangles            &faces,
+                         const PlanarMap            &domain,
+                         const std::vector<Complex> &mu,
+                         const double                mu_cap)
+  {
+    std::vector<FaceMatrix> k(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto &t = faces[f];
+      Complex     m = mu[f];
+      if (std::abs(m) > mu_cap)
+        m *= mu_cap / std::abs(m);
+      const double rho = m.real(), tau = m.imag();
+      const double scale = 1 / (1 - std::norm(m));
+      const double a11   = ((rho - 1) * (rho - 1) + tau * tau) * scale,
+                   a12   = -2 * tau * scale,
+                   a22   = ((rho + 1) * (rho + 1) + tau * tau) * scale;
+      const Complex &p0 = domain[t[0]], &p1 = domain[t[1]], &p2 = domain[t[2]];
+      const double   area2 = signed_area2(p0, p1, p2);
+      if (area2 == 0)
+        continue;
+      // Gradients of the barycentric coordinates times 2 * signed area.
+      const double gx[3] = {p1.imag() - p2.imag(),
+                            p2.imag() - p0.imag(),
+                            p0.imag() - p1.imag()};
+      const double gy[3] = {p2.real() - p1.real(),
+                            p0.real() - p2.real(),
+                            p1.real() - p0.real()};
+      const auto entry = [&](unsigned int a, unsigned int b) {
+        return (a11 * gx[a] * gx[b] + a12 * (gx[a] * gy[b] + gy[a] * gx[b])
+                + a22 * gy[a] * gy[b])
+               / (2 * std::abs(area2));
+      };
+      k[f] = {{entry(0, 0),
+               entry(1, 1),
+               entry(2, 2),
+               entry(0, 1),
+               entry(1, 2),
+               entry(2, 0)}};
+    }
+    return k;
+  }
+
+
+
+  std::vector<FaceMatrix>
+  cotangent_face_matrices(const Triangles                     &faces,
+                          const std::vector<dealii::Point<3>> &points)
+  {
+    std::vector<FaceMatrix> k(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto &t = faces[f];
+      // Edge vectors opposite each corner; K_ab = e_a . e_b / (4 area).
+      const dealii::Tensor<1, 3> e[3] = {points[t[2]] - points[t[1]],
+                                         points[t[0]] - points[t[2]],
+                                         points[t[1]] - points[t[0]]};
+      const double area4 = 2 * cross_product_3d(e[0], e[1]).norm();
+      if (area4 == 0)
+        continue;
+      k[f] = {{e[0] * e[0] / area4,
+               e[1] * e[1] / area4,
+               e[2] * e[2] / area4,
+               e[0] * e[1] / area4,
+               e[1] * e[2] / area4,
+               e[2] * e[0] / area4}};
+    }
+    return k;
+  }
+
+
+
+  std::vector<FaceMatrix>
+  uniform_face_matrices(const Triangles &faces)
+  {
+    return std::vector<FaceMatrix>(faces.size(),
+                                   FaceMatrix{{1, 1, 1, -0.5, -0.5, -0.5}});
+  }
+
+
+
+  double
+  signed_area2(const Complex &a, const Complex &b, const Complex &c)
+  {
+    const Complex u = b - a, v = c - a;
+    return u.real() * v.imag() - u.imag() * v.real();
+  }
+
+
+
+  DiskMapMethod
+  parse_disk_map_method(const std::string &name)
+  {
+    if (name == "fast")
+      return DiskMapMethod::fast;
+    if (name == "harmonic")
+      return DiskMapMethod::harmonic;
+    if (name == "tutte")
+      return DiskMapMethod::tutte;
+    throw InputError("<command line>",
+                     0,
+                     "unknown disk map method '" + name
+                       + "' (known: fast, harmonic, tutte)");
+  }
+
+
+
+  DiskMap
+  compute_disk_map(const TriangleMesh &mesh, const DiskMapOptions &options)
+  {
+    const auto start = Clock::now();
+    const auto loop  = checked_boundary(mesh);
+    DiskMap    result;
+    result.solver_unknowns = mesh.n_vertices() - loop.size();
+
+    // The initial map: Laplace's equation with the boundary on the circle.
+    // Every solve of the fast method has the same matrix: the linear
+    // Beltrami solver's matrix for the coefficient mu(z -> surface) of the
+    // current map z is, triangle by triangle, exactly the cotangent
+    // Laplacian of the surface (both are the P1 Dirichlet energy of the
+    // surface triangle; they agree to round-off, 6e-14 relative). Only the
+    // Dirichlet data change between the steps, so the boundary solver is
+    // factorised once.
+    const std::vector<FaceMatrix> laplacian
+      = options.method == DiskMapMethod::tutte
+          ? uniform_face_matrices(mesh.triangles())
+          : cotangent_face_matrices(mesh.triangles(), mesh.vertices());
+    FixedPatternSolver boundary_solver(mesh.triangles(), mesh.n_vertices(), loop);
+    boundary_solver.factorise(laplacian);
+    const PlanarMap circle = boundary_on_circle(mesh, loop);
+    result.z = to_complex(boundary_solver.solve(to_pairs(circle, loop)));
+    note_untangled(result, untangle(mesh, result.z, {}, result.seconds_solver));
+    result.mean_abs_mu_history.push_back(mean_abs(
+      beltrami_coefficients(mesh.triangles(), result.z, mesh.vertices())));
+
+    if (options.method == DiskMapMethod::fast)
+    {
+      PlanarMap north = north_pole_step(mesh, loop, laplacian, result.z, result);
+      note_untangled(result, untangle(mesh, north, {}, result.seconds_solver));
+      result.mean_abs_mu_history.push_back(mean_abs(
+        beltrami_coefficients(mesh.triangles(), north, mesh.vertices())));
+      result.z = south_pole_iterations(
+        mesh, loop, laplacian, north, options, boundary_solver, result);
+    }
+    result.seconds_solver += boundary_solver.seconds_analyse
+                             + boundary_solver.seconds_factorise
+                             + boundary_solver.seconds_solve;
+
+    result.area_distortion_before = result.area_distortion_after
+      = area_distortion(mesh, result.z);
+    if (options.area_correction)
+    {
+      const auto mobius_start = Clock::now();
+      result.mobius_centre    = optimal_area_mobius(mesh, result.z);
+      for (auto &w : result.z)
+        w = disk_automorphism(w, result.mobius_centre);
+      result.area_distortion_after = area_distortion(mesh, result.z);
+      result.seconds_mobius        = seconds_since(mobius_start);
+    }
+    result.seconds_total = seconds_since(start);
+    return result;
+  }
+
+
+
+  double
+  area_distortion(const TriangleMesh &mesh, const PlanarMap &z)
+  {
+    return measure_distortion(mesh, z).area_distortion;
+  }
+
+
+
+  DiskDistortion
+  measure_distortion(const TriangleMesh &mesh, const PlanarMap &z)
+  {
+    DiskDistortion d;
+    const auto    &faces = mesh.triangles();
+    const auto     mu    = beltrami_coefficients(faces, z, mesh.vertices());
+    double         plane_total = 0, surface_total = 0;
+    std::vector<double> plane(faces.size()), surface(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto &t = faces[f];
+      plane[f]      = 0.5 * signed_area2(z[t[0]], z[t[1]], z[t[2]]);
+      surface[f]    = 0.5 * mesh.face_area_normal(f).norm();
+      if (!(plane[f] > 0))
+        ++d.flips;
+      plane_total += std::abs(plane[f]);
+      surface_total += surface[f];
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        const unsigned int a = t[c], b = t[(c + 1) % 3], e = t[(c + 2) % 3];
+        const auto   u = mesh.vertex(b) - mesh.vertex(a),
+                   v = mesh.vertex(e) - mesh.vertex(a);
+        const double on_surface
+          = std::atan2(cross_product_3d(u, v).norm(), u * v);
+        const double in_disk = std::abs(std::arg((z[e] - z[a]) / (z[b] - z[a])));
+        d.angle_error_deg.push_back(std::abs(in_disk - on_surface) * 180 / M_PI);
+      }
+    }
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const double ratio = (std::abs(plane[f]) / plane_total)
+                           / (surface[f] / surface_total);
+      d.log_area_ratio.push_back(ratio > 0 ? std::log(ratio) : -1e3);
+      d.area_distortion += std::abs(d.log_area_ratio.back());
+      d.abs_mu.push_back(std::abs(mu[f]));
+      d.mean_abs_mu += d.abs_mu.back();
+      d.max_abs_mu = std::max(d.max_abs_mu, d.abs_mu.back());
+    }
+    for (const double a : d.angle_error_deg)
+    {
+      d.mean_abs_angle_deg += a;
+      d.max_abs_angle_deg = std::max(d.max_abs_angle_deg, a);
+    }
+    d.mean_abs_angle_deg /= d.angle_error_deg.size();
+    d.area_distortion /= faces.size();
+    d.mean_abs_mu /= faces.size();
+    return d;
+  }
+
+
+
+  Complex
+  optimal_area_mobius(const TriangleMesh &mesh, const PlanarMap &z)
+  {
+    const auto &faces = mesh.triangles();
+    // Surface area shares are fixed; only the disk areas move with a.
+    std::vector<double> surface(faces.size());
+    double              surface_total = 0;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      surface_total += (surface[f] = 0.5 * mesh.face_area_normal(f).norm());
+    const auto objective = [&](const std::vector<std::size_t> &subset,
+                               const Complex                   a) {
+      double total = 0, sum = 0;
+      std::vector<double> plane(subset.size());
+      double              sub_surface = 0;
+      for (std::size_t k = 0; k < subset.size(); ++k)
+      {
+        const auto &t = faces[subset[k]];
+        plane[k]      = std::abs(signed_area2(disk_automorphism(z[t[0]], a),
+                                         disk_automorphism(z[t[1]], a),
+                                         disk_automorphism(z[t[2]], a)));
+        total += plane[k];
+        sub_surface += surface[subset[k]];
+      }
+      for (std::size_t k = 0; k < subset.size(); ++k)
+      {
+        const double ratio
+          = (plane[k] / total) / (surface[subset[k]] / sub_surface);
+        sum += ratio > 0 ? std::abs(std::log(ratio)) : 1e3;
+      }
+      return sum / subset.size();
+    };
+    const auto centre = [](const std::array<double, 2> &w) {
+      return Complex(w[0], w[1]) / std::sqrt(1 + w[0] * w[0] + w[1] * w[1]);
+    };
+
+    std::vector<std::size_t> all(faces.size()), sample;
+    std::iota(all.begin(), all.end(), 0);
+    const std::size_t stride = std::max<std::size_t>(1, faces.size() / 20000);
+    for (std::size_t f = 0; f < faces.size(); f += stride)
+      sample.push_back(f);
+
+    std::array<double, 2> best{{0, 0}};
+    double                best_value = objective(sample, 0.);
+    for (int start = -1; start < 6; ++start)
+    {
+      // w = 0.577 (1, 0) etc. put the first a at radius 0.5.
+      const std::array<double, 2> w0
+        = start < 0 ? std::array<double, 2>{{0, 0}}
+                    : std::array<double, 2>{{0.577 * std::cos(start * M_PI / 3),
+                                             0.577 * std::sin(start * M_PI / 3)}};
+      double     value = 0;
+      const auto w     = nelder_mead<2>(
+        [&](const std::array<double, 2> &x) {
+          return objective(sample, centre(x));
+        },
+        w0,
+        0.2,
+        200,
+        1e-7,
+        value);
+      if (value < best_value)
+        best_value = value, best = w;
+    }
+    if (sample.size() < all.size())
+    {
+      double value = 0;
+      best         = nelder_mead<2>(
+        [&](const std::array<double, 2> &x) {
+          return objective(all, centre(x));
+        },
+        best,
+        0.02,
+        60,
+        1e-7,
+        value);
+    }
+    return objective(all, centre(best)) < objective(all, 0.) ? centre(best)
+                                                             : Complex(0);
+  }
+} // namespace sulcus
