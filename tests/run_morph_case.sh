@@ -12,12 +12,16 @@
 #   # test: show = FILE                 a file the command writes (in the
 #                  working folder): its first 6 lines and its line count are
 #                  appended to the output
+#   # test: digits = N                  significant digits of the numbers
+#                  (default 6; fewer for results of long iterations on
+#                  real brains, whose last digits follow the machine's
+#                  floating point)
 #   # test: setup = SUBCOMMAND ARGS...  an earlier sulcus-morph command whose
 #                  files (in the working folder) the case reads, e.g. a
-#                  sampled analytic surface
+#                  sampled analytic surface; several setup lines run in order
 # The output holds the exit code, the error and warning lines (folders
 # removed), and standard output with a JSON object split into one member a
-# line; every number is rounded to 6 significant digits, so that the
+# line; every number is rounded to 6 significant digits (or N), so that the
 # comparison does not depend on the last bits of floating point.
 exe="$1"
 prm="$2"
@@ -27,17 +31,21 @@ key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
 expect=$(key exit); expect=${expect:-0}
 args=$(key args | sed -e "s|@HERE@|$here|g" -e "s|@DATA@|$data|g")
 
-setup=$(key setup)
-# shellcheck disable=SC2086 # the arguments are split on purpose
-if [ -n "$setup" ] && ! "$exe" $setup > setup.log 2>&1; then
-  echo "setup command failed:"; cat setup.log; exit 1
-fi
+# Every setup line, in order.
+sed -n "s/^# *test: *setup *= *\(.*\)$/\1/p" "$prm" | sed -e "s|@HERE@|$here|g" -e "s|@DATA@|$data|g" > setup.list
+while read -r setup; do
+  # shellcheck disable=SC2086 # the arguments are split on purpose
+  if ! "$exe" $setup > setup.log 2>&1; then
+    echo "setup command failed: $setup"; cat setup.log; exit 1
+  fi
+done < setup.list
 # shellcheck disable=SC2086
 "$exe" $args > stdout.log 2> stderr.log
 code=$?
 
+digits=$(key digits); digits=${digits:-6}
 round() {
-  perl -pe 's/(?<![\w.])(-?\d+\.?\d*(?:[eE][-+]?\d+)?)(?![\w.])/sprintf("%.6g", $1)/ge'
+  perl -pe 's/(?<![\w.])(-?\d+\.?\d*(?:[eE][-+]?\d+)?)(?![\w.])/sprintf("%.'"$digits"'g", $1)/ge'
 }
 {
   echo "exit code $code"

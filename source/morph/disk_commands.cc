@@ -12,6 +12,7 @@
 #include <map>
 #include <iostream>
 #include <random>
+#include <sstream>
 
 namespace sulcus
 {
@@ -172,10 +173,11 @@ namespace sulcus
         const double plane  = at_max ? box.second[axis] - fraction * extent
                                      : box.first[axis] + fraction * extent;
         open = cut_by_plane(open, axis, plane, at_max);
-        p.notes.push_back(std::string("closed surface opened by removing ")
-                          + char('x' + axis) + (at_max ? " > " : " < ")
-                          + std::to_string(plane) + " ("
-                          + std::to_string(fraction) + " of the extent)");
+        std::ostringstream note;
+        note << "closed surface opened by removing " << char('x' + axis)
+             << (at_max ? " > " : " < ") << plane << " (" << fraction
+             << " of the extent)";
+        p.notes.push_back(note.str());
       }
       TriangleMesh::Options largest;
       largest.keep_largest_only   = true;
@@ -458,6 +460,9 @@ namespace sulcus
                               {"--landmarks-a",
                                "--landmarks-b",
                                "--pin-spacing",
+                               "--qc-iterations",
+                               "--qc-smoothing",
+                               "--qc-cap",
                                "--field",
                                "--mirror-b",
                                "--interpolation",
@@ -520,9 +525,13 @@ namespace sulcus
         zb,
         cl.value("--landmarks-a", ""),
         edge * cl.number("--pin-spacing", 3, 0, 1e6));
+      RegistrationOptions qc;
+      qc.max_iterations = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
+      qc.smoothing_passes
+        = cl.integer("--qc-smoothing", qc.smoothing_passes, 0, 1000);
+      qc.mu_cap = cl.number("--qc-cap", qc.mu_cap, 0, 0.999);
       PlanarMap          aligned;
-      const Registration r
-        = register_landmarks(mesh_a, za, targets, RegistrationOptions(), aligned);
+      const Registration r = register_landmarks(mesh_a, za, targets, qc, aligned);
       za             = r.z;
       landmark_error = r.landmark_error;
       registration.add("landmark_vertices", unsigned(targets.size()))

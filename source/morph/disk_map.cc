@@ -237,22 +237,27 @@ namespace sulcus
 
       std::unique_ptr<FixedPatternSolver> filled_solver;
       std::vector<unsigned int>           fixed_far;
-      PlanarMap                           best = z;
+      std::size_t                         centre_face = 0;
+      PlanarMap                           best        = z;
       double energy = mean_abs(beltrami_coefficients(faces, z, mesh.vertices()));
       for (unsigned int iteration = 0; iteration < options.max_iterations;
            ++iteration)
       {
         // Move the centre of the face nearest the origin to the origin, so
         // that no vertex is reflected to infinity (a Möbius map keeps the
-        // map conformal).
-        std::size_t nearest = 0;
-        const auto  centroid = [&](std::size_t f) {
+        // map conformal). Later iterations move the same face there again,
+        // so the vertices pinned near infinity stay the reflections of
+        // those around the centre, and the matrix, the pinned set and thus
+        // the factorisation stay the same: each further iteration costs
+        // one solve.
+        const auto centroid = [&](std::size_t f) {
           return (z[faces[f][0]] + z[faces[f][1]] + z[faces[f][2]]) / 3.;
         };
-        for (std::size_t f = 1; f < faces.size(); ++f)
-          if (std::abs(centroid(f)) < std::abs(centroid(nearest)))
-            nearest = f;
-        const Complex shift = centroid(nearest);
+        if (iteration == 0)
+          for (std::size_t f = 1; f < faces.size(); ++f)
+            if (std::abs(centroid(f)) < std::abs(centroid(centre_face)))
+              centre_face = f;
+        const Complex shift = centroid(centre_face);
         for (auto &w : z)
           w = disk_automorphism(w, shift);
 
@@ -262,10 +267,7 @@ namespace sulcus
           domain[v]         = z[v];
           domain[mirror[v]] = mesh.on_boundary(v) ? z[v] : 1. / std::conj(z[v]);
         }
-        // The vertices pinned are those nearest infinity now; keeping an
-        // earlier iteration's set (to reuse the symbolic factorisation)
-        // pins vertices that have moved away from it, and the iterations
-        // then diverge on real brains.
+        if (iteration == 0)
         {
           std::vector<unsigned int> order(n_filled);
           std::iota(order.begin(), order.end(), 0);
@@ -280,14 +282,10 @@ namespace sulcus
                               return std::abs(domain[a]) > std::abs(domain[b]);
                             });
           fixed_far.assign(order.begin(), order.begin() + count);
-          if (filled_solver)
-            result.seconds_solver += filled_solver->seconds_analyse
-                                     + filled_solver->seconds_factorise
-                                     + filled_solver->seconds_solve;
           filled_solver
             = std::make_unique<FixedPatternSolver>(filled, n_filled, fixed_far);
+          filled_solver->factorise(filled_laplacian);
         }
-        filled_solver->factorise(filled_laplacian);
         const auto mapped = filled_solver->solve(to_pairs(domain, fixed_far));
 
         PlanarMap inner(n);
@@ -316,7 +314,10 @@ namespace sulcus
         z = next;
         if (next_energy < energy)
           best = next;
-        const bool converged = std::abs(next_energy - energy) < options.tolerance;
+        // Stop once an iteration no longer lowers mean |mu| by more than
+        // the tolerance (it may also rise a little: the pinned far field
+        // limits what the iterations can reach).
+        const bool converged = next_energy > energy - options.tolerance;
         energy = std::min(energy, next_energy);
         if (converged)
           break;
@@ -375,19 +376,46 @@ untangle(const TriangleMesh              &mesh,
       }
       for (const unsigned int v : also_fixed)
         free[v] = 0;
-      std::vector<unsigned int> fixed;
+      // Solve on the patch only: the faces touching a free vertex, with
+      // their other vertices fixed (a full-size solver per attempt would
+      // cost O(mesh) each time on a million faces).
       for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
-        if (!free[v] || mesh.on_boundary(v))
-          fixed.push_back(v);
-      if (fixed.size() == mesh.n_vertices())
+        if (mesh.on_boundary(v))
+          free[v] = 0;
+      std::vector<int>          local(mesh.n_vertices(), -1);
+      std::vector<unsigned int> global, fixed;
+      Triangles                 patch;
+      for (const auto &t : faces)
+        if (free[t[0]] || free[t[1]] || free[t[2]])
+        {
+          std::array<unsigned int, 3> p;
+          for (unsigned int c = 0; c < 3; ++c)
+          {
+            if (local[t[c]] < 0)
+            {
+              local[t[c]] = global.size();
+              global.push_back(t[c]);
+              if (!free[t[c]])
+                fixed.push_back(local[t[c]]);
+            }
+            p[c] = local[t[c]];
+          }
+          patch.push_back(p);
+        }
+      if (fixed.size() == global.size())
         break;
-      FixedPatternSolver solver(faces, mesh.n_vertices(), fixed);
-      solver.factorise(uniform_face_matrices(faces));
-      z = to_complex(solver.solve(to_pairs(z, fixed)));
-      moved = mesh.n_vertices() - fixed.size();
-      solver_seconds += solver.seconds_analyse
-                               + solver.seconds_factorise
-                               + solver.seconds_solve;
+      PlanarMap patch_z(global.size());
+      for (std::size_t i = 0; i < global.size(); ++i)
+        patch_z[i] = z[global[i]];
+      FixedPatternSolver solver(patch, global.size(), fixed);
+      solver.factorise(uniform_face_matrices(patch));
+      const PlanarMap placed
+        = to_complex(solver.solve(to_pairs(patch_z, fixed)));
+      for (std::size_t i = 0; i < global.size(); ++i)
+        z[global[i]] = placed[i];
+      moved = global.size() - fixed.size();
+      solver_seconds += solver.seconds_analyse + solver.seconds_factorise
+                        + solver.seconds_solve;
     }
     return moved;
   }
@@ -589,8 +617,16 @@ untangle(const TriangleMesh              &mesh,
       note_untangled(result, untangle(mesh, north, {}, result.seconds_solver));
       result.mean_abs_mu_history.push_back(mean_abs(
         beltrami_coefficients(mesh.triangles(), north, mesh.vertices())));
-      result.z = south_pole_iterations(
+      const PlanarMap south = south_pole_iterations(
         mesh, loop, laplacian, north, options, boundary_solver, result);
+      // Every stage is a disk map with the boundary on the circle; keep the
+      // most conformal. That is the last one on curved surfaces, but on a
+      // nearly flat disk the harmonic map is already exact to 4e-6 and the
+      // pinned far field of the north-pole step costs more than it gains.
+      const double harmonic = result.mean_abs_mu_history.front();
+      if (mean_abs(beltrami_coefficients(mesh.triangles(), south, mesh.vertices()))
+          < harmonic)
+        result.z = south;
     }
     result.seconds_solver += boundary_solver.seconds_analyse
                              + boundary_solver.seconds_factorise

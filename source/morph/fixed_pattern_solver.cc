@@ -42,6 +42,12 @@ namespace sulcus
       cholmod_start(&common);
       common.supernodal    = CHOLMOD_SUPERNODAL;
       common.error_handler = silent_error_handler;
+      // AMD only: by default CHOLMOD also tries METIS when AMD's fill is
+      // high, which on the 1.9M-face double cover of a disk map cut the
+      // factorisation from 5.3 s to 3.7 s but cost 5.8 s of ordering
+      // against AMD's 0.9 s (one core, OpenBLAS).
+      common.nmethods           = 1;
+      common.method[0].ordering = CHOLMOD_AMD;
     }
 
     ~Cholmod()

@@ -79,9 +79,9 @@ namespace sulcus
     /** Stop when the mean change of mu is below this and nothing is flipped. */
     double tolerance = 1e-3;
     /** Passes of vertex-face averaging applied to mu each iteration. */
-    unsigned int smoothing_passes = 2;
+    unsigned int smoothing_passes = 1;
     /** |mu| is capped here, which keeps the map a diffeomorphism. */
-    double mu_cap = 0.9;
+    double mu_cap = 0.7;
   };
 
   struct Registration
