@@ -11,14 +11,7 @@
 # subdivided 1-to-4 two and three times (238k and 951k faces: a real
 # brain's shape at the sizes the speed targets name). Writes results.csv
 # next to this script.
-set -eu
-build=$1
-data=${2:-$(dirname "$0")/../../../shared/data}
-here=$(cd "$(dirname "$0")" && pwd)
-morph="$build/sulcus-morph"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
+. "$(dirname "$0")/../disk_map_setup.sh"
 
 "$morph" sample sphere --level 6 --out "$work/sphere6.ply" > /dev/null
 "$morph" sample sphere --level 7 --out "$work/sphere7.ply" > /dev/null
@@ -33,7 +26,6 @@ if [ -f "$data/yin2025/Human_wk23_whole.off" ]; then
 fi
 
 median() { sort -g | sed -n 2p; }
-field() { grep -o "\"$1\":[-0-9.e]*" | head -n 1 | cut -d: -f2; }
 
 out="$here/results.csv"
 echo "surface,n_faces,disk_map_s,solver_s,mobius_s,mean_abs_mu,mean_abs_angle_deg,flips,untangled,area_before,area_after" > "$out"

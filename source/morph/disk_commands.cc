@@ -401,6 +401,89 @@ namespace sulcus
           w *= std::conj(direction) / std::abs(direction);
     }
 
+    /**
+     * Position alignment without landmarks: surfaces in a common frame
+     * (a remeshed or smoothed copy, two hemispheres with one mirrored,
+     * a simulation against its initial brain) have corresponding points
+     * close in space. B's bounding box is mapped onto A's (per axis), up to
+     * 2000 vertices of A are paired with their nearest vertex of B, and A's
+     * disk is moved by the disk automorphism that best sends each onto its
+     * partner's disk position. Returns the mean disk distance left.
+     */
+    double
+    align_by_position(const TriangleMesh          &a,
+                      PlanarMap                   &za,
+                      const TriangleMesh          &b,
+                      const PlanarMap             &zb,
+                      std::vector<LandmarkTarget> &pairs,
+                      const unsigned int           n_pairs)
+    {
+      const auto box_a = a.bounding_box(), box_b = b.bounding_box();
+      const auto to_a  = [&](const dealii::Point<3> &p) {
+        dealii::Point<3> q;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          const double wb = box_b.second[d] - box_b.first[d],
+                       wa = box_a.second[d] - box_a.first[d];
+          q[d] = box_a.first[d]
+                 + (wb > 0 ? (p[d] - box_b.first[d]) / wb * wa : 0.5 * wa);
+        }
+        return q;
+      };
+      // Buckets of B's vertices, about two per cell.
+      const double extent = std::max({box_a.second[0] - box_a.first[0],
+                                      box_a.second[1] - box_a.first[1],
+                                      box_a.second[2] - box_a.first[2],
+                                      1e-300});
+      const double cell = extent / std::max(1., std::cbrt(b.n_vertices() / 2.));
+      std::map<std::array<int, 3>, std::vector<unsigned int>> buckets;
+      const auto key = [&](const dealii::Point<3> &p) {
+        return std::array<int, 3>{{int(std::floor((p[0] - box_a.first[0]) / cell)),
+                                   int(std::floor((p[1] - box_a.first[1]) / cell)),
+                                   int(std::floor((p[2] - box_a.first[2]) / cell))}};
+      };
+      std::vector<dealii::Point<3>> moved(b.n_vertices());
+      for (unsigned int v = 0; v < b.n_vertices(); ++v)
+        buckets[key(moved[v] = to_a(b.vertex(v)))].push_back(v);
+      const auto nearest = [&](const dealii::Point<3> &p) {
+        const auto   k    = key(p);
+        unsigned int best = 0;
+        double       best_d = 1e300;
+        for (int r = 0;; ++r)
+        {
+          for (int i = -r; i <= r; ++i)
+            for (int j = -r; j <= r; ++j)
+              for (int l = -r; l <= r; ++l)
+              {
+                if (std::max({std::abs(i), std::abs(j), std::abs(l)}) != r)
+                  continue;
+                const auto it = buckets.find({{k[0] + i, k[1] + j, k[2] + l}});
+                if (it == buckets.end())
+                  continue;
+                for (const unsigned int v : it->second)
+                  if (moved[v].distance_square(p) < best_d)
+                    best_d = moved[v].distance_square(p), best = v;
+              }
+          if (best_d < 1e300 && std::sqrt(best_d) <= r * cell)
+            return best;
+          if (r > 1000)
+            return best;
+        }
+      };
+      pairs.clear();
+      const unsigned int stride = std::max(1u, a.n_vertices() / n_pairs);
+      for (unsigned int v = 0; v < a.n_vertices(); v += stride)
+        if (!a.on_boundary(v))
+          pairs.push_back({v, zb[nearest(a.vertex(v))]});
+      const DiskAutomorphism m = fit_disk_automorphism(za, pairs);
+      for (auto &w : za)
+        w = m(w);
+      double left = 0;
+      for (const auto &p : pairs)
+        left += std::abs(za[p.vertex] - p.target) / pairs.size();
+      return left;
+    }
+
     std::vector<std::vector<dealii::Point<3>>>
     curves_in_disk(const LandmarkCurves &curves, const PlanarMap &z)
     {
@@ -469,6 +552,7 @@ namespace sulcus
                                "--null-samples",
                                "--seed",
                                "--align-axis",
+                               "--align",
                                "--out",
                                "--png"}));
     cl.expect_positional(2,
@@ -542,11 +626,14 @@ namespace sulcus
         .add("flips", r.flips)
         .add("untangled_vertices", r.untangled_vertices)
         .add("mean_abs_mu", r.mean_abs_mu)
-        .add("max_abs_mu", r.max_abs_mu)
-        .add("seconds", r.seconds);
+        .add("max_abs_mu", r.max_abs_mu);
+      a.analysed.seconds["registration"] = r.seconds;
     }
     else
     {
+      // Both disks turned by the long axis first (that alone is the
+      // "axis" alignment), then A moved onto B by position ("position",
+      // the default).
       const auto   box  = mesh_a.bounding_box();
       unsigned int axis = 0;
       for (unsigned int d = 1; d < 3; ++d)
@@ -556,7 +643,18 @@ namespace sulcus
         axis = parse_axis(cl.value("--align-axis", ""), "--align-axis");
       orient_by_axis(mesh_a, za, axis);
       orient_by_axis(mesh_b, zb, axis);
-      registration.add("align_axis", std::string(1, char('x' + axis)));
+      const std::string align = cl.value("--align", "position");
+      if (align != "position" && align != "axis")
+        throw InputError("<command line>",
+                         0,
+                         "--align must be position or axis, not '" + align
+                           + "'");
+      registration.add("align", align)
+        .add("align_axis", std::string(1, char('x' + axis)));
+      std::vector<LandmarkTarget> pairs;
+      if (align == "position")
+        registration.add("position_misfit",
+                         align_by_position(mesh_a, za, mesh_b, zb, pairs, 2000));
     }
 
     const PlanarLocator locator(mesh_b.triangles(), zb);

@@ -652,7 +652,22 @@ untangle(const TriangleMesh              &mesh,
   double
   area_distortion(const TriangleMesh &mesh, const PlanarMap &z)
   {
-    return measure_distortion(mesh, z).area_distortion;
+    const auto         &faces = mesh.triangles();
+    std::vector<double> plane(faces.size()), surface(faces.size());
+    double              plane_total = 0, surface_total = 0;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto &t = faces[f];
+      plane_total += (plane[f] = std::abs(signed_area2(z[t[0]], z[t[1]], z[t[2]])));
+      surface_total += (surface[f] = mesh.face_area_normal(f).norm());
+    }
+    double sum = 0;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const double ratio = (plane[f] / plane_total) / (surface[f] / surface_total);
+      sum += ratio > 0 ? std::abs(std::log(ratio)) : 1e3;
+    }
+    return sum / faces.size();
   }
 
 
@@ -745,7 +760,7 @@ untangle(const TriangleMesh              &mesh,
 
     std::vector<std::size_t> all(faces.size()), sample;
     std::iota(all.begin(), all.end(), 0);
-    const std::size_t stride = std::max<std::size_t>(1, faces.size() / 20000);
+    const std::size_t stride = std::max<std::size_t>(1, faces.size() / 5000);
     for (std::size_t f = 0; f < faces.size(); f += stride)
       sample.push_back(f);
 
@@ -780,7 +795,7 @@ untangle(const TriangleMesh              &mesh,
         },
         best,
         0.02,
-        60,
+        40,
         1e-7,
         value);
     }

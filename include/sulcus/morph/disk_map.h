@@ -179,7 +179,7 @@ namespace sulcus
   /**
    * The centre a of the disk automorphism that minimises the mean |log area
    * ratio| of @p z, found by Nelder-Mead from seven starts (the centre and a
-   * ring of radius 0.5) on a subsample of at most 20000 faces, then polished
+   * ring of radius 0.5) on a subsample of at most 5000 faces, then polished
    * on all faces. a is parameterised as w / sqrt(1 + |w|^2), so every
    * iterate is inside the disk.
    */
