@@ -58,8 +58,8 @@ namespace sulcus
     analyse(const CommandLine &cl, const std::string &file)
     {
       std::map<std::string, double> seconds;
-      auto            mesh = load_mesh(cl, file, seconds);
-      AnalysedSurface s    = analyse(cl, std::move(mesh));
+      auto                          mesh = load_mesh(cl, file, seconds);
+      AnalysedSurface               s    = analyse(cl, std::move(mesh));
       s.seconds.insert(seconds.begin(), seconds.end());
       return s;
     }

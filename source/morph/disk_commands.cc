@@ -9,8 +9,8 @@
 #include <sulcus/morph/vertex_field_output.h>
 
 #include <cmath>
-#include <map>
 #include <iostream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -64,7 +64,7 @@ namespace sulcus
         for (unsigned int d = 1; d < 3; ++d)
           if (box.second[d] - box.first[d] < box.second[axis] - box.first[axis])
             axis = d;
-        const double extent = box.second[axis] - box.first[axis];
+        const double extent   = box.second[axis] - box.first[axis];
         double       near_min = 0, near_max = 0;
         for (unsigned int f = 0; f < mesh.n_faces(); ++f)
         {
@@ -82,7 +82,8 @@ namespace sulcus
       }
       // AXIS:min|max:FRACTION
       const auto first = spec.find(':'), second = spec.rfind(':');
-      const auto bad   = [&]() {
+      const auto bad = [&]()
+      {
         return InputError("<command line>",
                           0,
                           "--cut needs auto, none or AXIS:min|max:FRACTION "
@@ -93,8 +94,8 @@ namespace sulcus
         throw bad();
       const std::string axis = spec.substr(0, first),
                         side = spec.substr(first + 1, second - first - 1);
-      char        *end      = nullptr;
-      const double fraction = std::strtod(spec.c_str() + second + 1, &end);
+      char        *end       = nullptr;
+      const double fraction  = std::strtod(spec.c_str() + second + 1, &end);
       if ((side != "min" && side != "max") || *end != '\0'
           || !(fraction > 0 && fraction < 1))
         throw bad();
@@ -103,7 +104,9 @@ namespace sulcus
 
     /** Drops triangles whose boundary vertex has no other face, repeatedly. */
     SurfaceMesh
-    remove_ears(SurfaceMesh surface, const std::string &source, unsigned int &removed)
+    remove_ears(SurfaceMesh        surface,
+                const std::string &source,
+                unsigned int      &removed)
     {
       TriangleMesh::Options keep;
       keep.orient_outwards = false;
@@ -153,11 +156,12 @@ namespace sulcus
       options.keep_largest_only = true;
       TriangleMesh loaded(surface, file, options);
       for (const auto &w : loaded.repair_report().warnings())
-        std::cerr << "sulcus-morph: warning: " << file << ": " << w << std::endl;
+        std::cerr << "sulcus-morph: warning: " << file << ": " << w
+                  << std::endl;
       p.seconds["read"] = seconds_since(start);
 
-      start                = Clock::now();
-      SurfaceMesh open     = {loaded.vertices(), loaded.triangles()};
+      start            = Clock::now();
+      SurfaceMesh open = {loaded.vertices(), loaded.triangles()};
       if (loaded.closed())
       {
         const std::string spec = cl.value("--cut", "auto");
@@ -168,11 +172,11 @@ namespace sulcus
                            "cut it open (--cut auto or AXIS:min|max:F, or "
                            "sulcus-morph hemisphere)");
         const auto [axis, at_max, fraction] = choose_cut(spec, loaded);
-        const auto   box    = loaded.bounding_box();
+        const auto   box                    = loaded.bounding_box();
         const double extent = box.second[axis] - box.first[axis];
         const double plane  = at_max ? box.second[axis] - fraction * extent
                                      : box.first[axis] + fraction * extent;
-        open = cut_by_plane(open, axis, plane, at_max);
+        open                = cut_by_plane(open, axis, plane, at_max);
         std::ostringstream note;
         note << "closed surface opened by removing " << char('x' + axis)
              << (at_max ? " > " : " < ") << plane << " (" << fraction
@@ -185,7 +189,7 @@ namespace sulcus
       const TriangleMesh cut(open, file, largest);
       DiskRepairReport   repair;
       unsigned int       ears = 0;
-      SurfaceMesh disk = remove_ears(make_disk(cut, repair), file, ears);
+      SurfaceMesh        disk = remove_ears(make_disk(cut, repair), file, ears);
       for (const auto &n : repair.notes())
         p.notes.push_back(n);
       if (ears > 0)
@@ -249,7 +253,8 @@ namespace sulcus
 
     /** A face field averaged to the vertices. */
     std::vector<double>
-    to_vertices(const TriangleMesh &mesh, const std::vector<double> &face_values)
+    to_vertices(const TriangleMesh        &mesh,
+                const std::vector<double> &face_values)
     {
       std::vector<double> v(mesh.n_vertices(), 0.);
       for (unsigned int i = 0; i < mesh.n_vertices(); ++i)
@@ -270,15 +275,14 @@ namespace sulcus
       const Histogram area  = make_histogram(d.log_area_ratio, {}, -3, 3, 120);
       write_histogram_csv(angle, prefix + "-angle.csv");
       write_histogram_csv(area, prefix + "-area.csv");
-      const bool plotted
-        = plot_histograms_png({{"angle distortion", angle}},
-                              "|angle error| (degrees)",
-                              title,
-                              prefix + "-angle.png")
-          && plot_histograms_png({{"area distortion", area}},
-                                 "log(area ratio)",
-                                 title,
-                                 prefix + "-area.png");
+      const bool plotted = plot_histograms_png({{"angle distortion", angle}},
+                                               "|angle error| (degrees)",
+                                               title,
+                                               prefix + "-angle.png")
+                           && plot_histograms_png({{"area distortion", area}},
+                                                  "log(area ratio)",
+                                                  title,
+                                                  prefix + "-area.png");
       if (!plotted)
         std::cerr << "sulcus-morph: warning: gnuplot is not installed or "
                      "failed, no histogram PNG written"
@@ -290,13 +294,14 @@ namespace sulcus
      * position as a vector field) and as a PNG coloured by SI, with curves.
      */
     void
-    write_disk_outputs(const CommandLine                   &cl,
-                       const AnalysedSurface               &s,
-                       const PlanarMap                     &z,
-                       const DiskDistortion                &d,
-                       const std::vector<std::vector<dealii::Point<3>>> &curves,
-                       const std::vector<std::pair<std::string, const std::vector<double> *>>
-                         &extra)
+    write_disk_outputs(
+      const CommandLine                                &cl,
+      const AnalysedSurface                            &s,
+      const PlanarMap                                  &z,
+      const DiskDistortion                             &d,
+      const std::vector<std::vector<dealii::Point<3>>> &curves,
+      const std::vector<std::pair<std::string, const std::vector<double> *>>
+        &extra)
     {
       const TriangleMesh flat = flat_disk(*s.mesh, z);
       if (cl.has("--out"))
@@ -346,7 +351,7 @@ namespace sulcus
           return -1;
         targets.push_back({v, input});
       }
-      const DiskAutomorphism m = fit_disk_automorphism(z, targets);
+      const DiskAutomorphism m     = fit_disk_automorphism(z, targets);
       double                 worst = 0;
       for (const auto &t : targets)
         worst = std::max(worst, std::abs(m(z[t.vertex]) - t.target));
@@ -373,7 +378,8 @@ namespace sulcus
       m.analysed.seconds.insert(m.prepared.seconds.begin(),
                                 m.prepared.seconds.end());
       for (const auto &n : m.prepared.notes)
-        std::cerr << "sulcus-morph: warning: " << file << ": " << n << std::endl;
+        std::cerr << "sulcus-morph: warning: " << file << ": " << n
+                  << std::endl;
       m.map        = compute_disk_map(*m.analysed.mesh, disk_map_options(cl));
       m.distortion = measure_distortion(*m.analysed.mesh, m.map.z);
       m.analysed.seconds["disk_map"]    = m.map.seconds_total;
@@ -419,13 +425,14 @@ namespace sulcus
                       const unsigned int           n_pairs)
     {
       const auto box_a = a.bounding_box(), box_b = b.bounding_box();
-      const auto to_a  = [&](const dealii::Point<3> &p) {
+      const auto to_a = [&](const dealii::Point<3> &p)
+      {
         dealii::Point<3> q;
         for (unsigned int d = 0; d < 3; ++d)
         {
           const double wb = box_b.second[d] - box_b.first[d],
                        wa = box_a.second[d] - box_a.first[d];
-          q[d] = box_a.first[d]
+          q[d]            = box_a.first[d]
                  + (wb > 0 ? (p[d] - box_b.first[d]) / wb * wa : 0.5 * wa);
         }
         return q;
@@ -437,17 +444,20 @@ namespace sulcus
                                       1e-300});
       const double cell = extent / std::max(1., std::cbrt(b.n_vertices() / 2.));
       std::map<std::array<int, 3>, std::vector<unsigned int>> buckets;
-      const auto key = [&](const dealii::Point<3> &p) {
-        return std::array<int, 3>{{int(std::floor((p[0] - box_a.first[0]) / cell)),
-                                   int(std::floor((p[1] - box_a.first[1]) / cell)),
-                                   int(std::floor((p[2] - box_a.first[2]) / cell))}};
+      const auto key = [&](const dealii::Point<3> &p)
+      {
+        return std::array<int, 3>{
+          {int(std::floor((p[0] - box_a.first[0]) / cell)),
+           int(std::floor((p[1] - box_a.first[1]) / cell)),
+           int(std::floor((p[2] - box_a.first[2]) / cell))}};
       };
       std::vector<dealii::Point<3>> moved(b.n_vertices());
       for (unsigned int v = 0; v < b.n_vertices(); ++v)
         buckets[key(moved[v] = to_a(b.vertex(v)))].push_back(v);
-      const auto nearest = [&](const dealii::Point<3> &p) {
-        const auto   k    = key(p);
-        unsigned int best = 0;
+      const auto nearest = [&](const dealii::Point<3> &p)
+      {
+        const auto   k      = key(p);
+        unsigned int best   = 0;
         double       best_d = 1e300;
         for (int r = 0;; ++r)
         {
@@ -503,14 +513,14 @@ namespace sulcus
   int
   diskmap_command(const std::vector<std::string> &args)
   {
-    const CommandLine cl(args,
-                         disk_flags,
-                         with(disk_options, {"--out", "--png", "--histograms"}));
-    cl.expect_positional(1,
-                         "sulcus-morph diskmap IN [--out OUT.(vtu|ply|csv|off)] "
-                         "[--png PIC.png] [--histograms PREFIX] [--map "
-                         "fast|harmonic|tutte] [--no-area-correction] [--cut "
-                         "auto|none|AXIS:min|max:F]");
+    const CommandLine cl(
+      args, disk_flags, with(disk_options, {"--out", "--png", "--histograms"}));
+    cl.expect_positional(
+      1,
+      "sulcus-morph diskmap IN [--out OUT.(vtu|ply|csv|off)] "
+      "[--png PIC.png] [--histograms PREFIX] [--map "
+      "fast|harmonic|tutte] [--no-area-correction] [--cut "
+      "auto|none|AXIS:min|max:F]");
     const std::string file = cl.positional()[0];
     MappedSurface     m    = map_surface(cl, file);
     write_disk_outputs(cl, m.analysed, m.map.z, m.distortion, {}, {});
@@ -565,7 +575,8 @@ namespace sulcus
       throw InputError("<command line>",
                        0,
                        "--field must be SI or Hrescaled (fields in [-1, 1]), "
-                       "not '" + field + "'");
+                       "not '"
+                         + field + "'");
     if (cl.has("--landmarks-a") != cl.has("--landmarks-b"))
       throw InputError("<command line>",
                        0,
@@ -575,47 +586,53 @@ namespace sulcus
     const unsigned int samples = cl.integer("--null-samples", 16, 1, 10000);
     const unsigned int seed    = cl.integer("--seed", 1, 0, 1u << 30);
 
-    const std::string &file_a = cl.positional()[0], &file_b = cl.positional()[1];
-    MappedSurface      a      = map_surface(cl, file_a);
-    MappedSurface      b      = map_surface(cl, file_b, cl.value("--mirror-b", ""));
-    const auto        &mesh_a = *a.analysed.mesh, &mesh_b = *b.analysed.mesh;
+    const std::string &file_a = cl.positional()[0],
+                      &file_b = cl.positional()[1];
+    MappedSurface a           = map_surface(cl, file_a);
+    MappedSurface b      = map_surface(cl, file_b, cl.value("--mirror-b", ""));
+    const auto   &mesh_a = *a.analysed.mesh, &mesh_b = *b.analysed.mesh;
 
-    PlanarMap    za = a.map.z, zb = b.map.z;
-    JsonObject   registration;
+    PlanarMap      za = a.map.z, zb = b.map.z;
+    JsonObject     registration;
     LandmarkCurves curves_a, curves_b;
-    double       landmark_error = 0;
+    double         landmark_error = 0;
     if (cl.has("--landmarks-a"))
     {
       double shift_a = 0, shift_b = 0;
-      curves_a = locate_landmarks(
-        read_landmark_file(cl.value("--landmarks-a", ""), a.prepared.file_points.size()),
-        a.prepared.file_points,
-        mesh_a,
-        shift_a);
-      curves_b = locate_landmarks(
-        read_landmark_file(cl.value("--landmarks-b", ""), b.prepared.file_points.size()),
-        b.prepared.file_points,
-        mesh_b,
-        shift_b);
+      curves_a
+        = locate_landmarks(read_landmark_file(cl.value("--landmarks-a", ""),
+                                              a.prepared.file_points.size()),
+                           a.prepared.file_points,
+                           mesh_a,
+                           shift_a);
+      curves_b
+        = locate_landmarks(read_landmark_file(cl.value("--landmarks-b", ""),
+                                              b.prepared.file_points.size()),
+                           b.prepared.file_points,
+                           mesh_b,
+                           shift_b);
       // Pins about every --pin-spacing mean edge lengths (default 3).
       double edge = 0;
       for (const auto &t : mesh_a.triangles())
-        edge += mesh_a.vertex(t[0]).distance(mesh_a.vertex(t[1])) / mesh_a.n_faces();
-      const auto targets = landmark_targets(
-        mesh_a,
-        curves_a,
-        mesh_b,
-        curves_b,
-        zb,
-        cl.value("--landmarks-a", ""),
-        edge * cl.number("--pin-spacing", 3, 0, 1e6));
+        edge += mesh_a.vertex(t[0]).distance(mesh_a.vertex(t[1]))
+                / mesh_a.n_faces();
+      const auto targets
+        = landmark_targets(mesh_a,
+                           curves_a,
+                           mesh_b,
+                           curves_b,
+                           zb,
+                           cl.value("--landmarks-a", ""),
+                           edge * cl.number("--pin-spacing", 3, 0, 1e6));
       RegistrationOptions qc;
-      qc.max_iterations = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
+      qc.max_iterations
+        = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
       qc.smoothing_passes
         = cl.integer("--qc-smoothing", qc.smoothing_passes, 0, 1000);
       qc.mu_cap = cl.number("--qc-cap", qc.mu_cap, 0, 0.999);
       PlanarMap          aligned;
-      const Registration r = register_landmarks(mesh_a, za, targets, qc, aligned);
+      const Registration r
+        = register_landmarks(mesh_a, za, targets, qc, aligned);
       za             = r.z;
       landmark_error = r.landmark_error;
       registration.add("landmark_vertices", unsigned(targets.size()))
@@ -653,14 +670,16 @@ namespace sulcus
         .add("align_axis", std::string(1, char('x' + axis)));
       std::vector<LandmarkTarget> pairs;
       if (align == "position")
-        registration.add("position_misfit",
-                         align_by_position(mesh_a, za, mesh_b, zb, pairs, 2000));
+        registration.add(
+          "position_misfit",
+          align_by_position(mesh_a, za, mesh_b, zb, pairs, 2000));
     }
 
     const PlanarLocator locator(mesh_b.triangles(), zb);
     const auto         &ia = field_values(a.analysed, field);
     const auto         &ib = field_values(b.analysed, field);
-    const auto pulled = interpolate_field(locator, mesh_b.triangles(), ib, za, interpolation);
+    const auto          pulled
+      = interpolate_field(locator, mesh_b.triangles(), ib, za, interpolation);
     const SimilarityIndices s    = similarity_indices(ia, pulled);
     const SimilarityIndices null = null_baseline(
       locator, mesh_b.triangles(), ib, ia, za, interpolation, samples, seed);
@@ -732,9 +751,10 @@ namespace sulcus
          level < n;
          ++level)
     {
-      SurfaceMesh                                     finer{mesh->vertices(), {}};
+      SurfaceMesh finer{mesh->vertices(), {}};
       std::map<std::pair<unsigned int, unsigned int>, unsigned int> midpoint;
-      const auto middle = [&](unsigned int a, unsigned int b) {
+      const auto middle = [&](unsigned int a, unsigned int b)
+      {
         const auto key = std::minmax(a, b);
         const auto it  = midpoint.find(key);
         if (it != midpoint.end())
@@ -758,7 +778,8 @@ namespace sulcus
     // Laplacian smoothing with half steps (the umbrella operator), then
     // noise along the vertex normal, a fraction of the mean edge length.
     std::vector<dealii::Point<3>> x = mesh->vertices();
-    for (unsigned int pass = 0, n = cl.integer("--smooth", 0, 0, 1000); pass < n;
+    for (unsigned int pass = 0, n = cl.integer("--smooth", 0, 0, 1000);
+         pass < n;
          ++pass)
     {
       std::vector<dealii::Point<3>> next = x;
@@ -778,14 +799,16 @@ namespace sulcus
       double edge = 0;
       for (const auto &t : mesh->triangles())
         edge += x[t[0]].distance(x[t[1]]) / mesh->n_faces();
-      std::mt19937                           random(cl.integer("--seed", 1, 0, 1u << 30));
+      std::mt19937 random(cl.integer("--seed", 1, 0, 1u << 30));
       std::uniform_real_distribution<double> uniform(-1, 1);
       for (unsigned int v = 0; v < mesh->n_vertices(); ++v)
         x[v] += noise * edge * uniform(random) * mesh->vertex_normal(v);
     }
     TriangleMesh::Options keep;
     keep.orient_outwards = false;
-    const TriangleMesh result({x, mesh->triangles()}, cl.value("--out", ""), keep);
+    const TriangleMesh result({x, mesh->triangles()},
+                              cl.value("--out", ""),
+                              keep);
     write_vertex_fields(result, VertexFields(), cl.value("--out", ""));
     JsonObject j = mesh_summary(result);
     j.add("area", result.area()).add("area_before", mesh->area());

@@ -24,7 +24,8 @@ namespace sulcus
     Complex
     metric_beltrami(const double E, const double F, const double G)
     {
-      const double denominator = E + G + 2 * std::sqrt(std::max(E * G - F * F, 0.));
+      const double denominator
+        = E + G + 2 * std::sqrt(std::max(E * G - F * F, 0.));
       return denominator > 0 ? Complex(E - G, 2 * F) / denominator : 0.;
     }
 
@@ -41,7 +42,8 @@ namespace sulcus
     std::vector<unsigned int>
     checked_boundary(const TriangleMesh &mesh)
     {
-      const auto fail = [&](const std::string &what) {
+      const auto fail = [&](const std::string &what)
+      {
         throw InputError(mesh.source(),
                          0,
                          "cannot map this surface to a disk: " + what);
@@ -49,8 +51,9 @@ namespace sulcus
       if (mesh.n_boundary_loops() != 1 || mesh.n_components() != 1
           || mesh.genus() != 0)
         fail("it must be one piece with one boundary loop and no handle "
-             "(it has " + std::to_string(mesh.n_components())
-             + " component(s), " + std::to_string(mesh.n_boundary_loops())
+             "(it has "
+             + std::to_string(mesh.n_components()) + " component(s), "
+             + std::to_string(mesh.n_boundary_loops())
              + " boundary loop(s), genus " + std::to_string(mesh.genus())
              + ")");
       const double mean_area = mesh.area() / mesh.n_faces();
@@ -95,7 +98,7 @@ namespace sulcus
       for (std::size_t k = 0; k < loop.size(); ++k)
         s[k + 1] = s[k]
                    + mesh.vertex(loop[k]).distance(
-                       mesh.vertex(loop[(k + 1) % loop.size()]));
+                     mesh.vertex(loop[(k + 1) % loop.size()]));
       PlanarMap z(mesh.n_vertices(), 0.);
       for (std::size_t k = 0; k < loop.size(); ++k)
         z[loop[k]] = std::polar(1., 2 * M_PI * s[k] / s.back());
@@ -130,18 +133,18 @@ namespace sulcus
       for (unsigned int f = 0; f < faces.size(); ++f)
         for (const unsigned int v : faces[f])
           mu_vertex[v] += std::abs(mu[f]), weight[v] += 1;
-      std::size_t least = 0;
+      std::size_t least  = 0;
       double      lowest = 1e300;
       for (std::size_t k = 0; k < loop.size(); ++k)
       {
         const unsigned int a = loop[k], b = loop[(k + 1) % loop.size()];
-        const double value = mu_vertex[a] / weight[a] + mu_vertex[b] / weight[b];
+        const double       value
+          = mu_vertex[a] / weight[a] + mu_vertex[b] / weight[b];
         if (value < lowest)
           lowest = value, least = k;
       }
       const double angle
-        = std::arg(z[loop[least]]
-                   + z[loop[(least + 1) % loop.size()]]);
+        = std::arg(z[loop[least]] + z[loop[(least + 1) % loop.size()]]);
       for (auto &w : z)
         w *= std::polar(1., -angle);
       PlanarMap g(n);
@@ -150,9 +153,9 @@ namespace sulcus
 
       std::vector<unsigned int> by_closeness(n);
       std::iota(by_closeness.begin(), by_closeness.end(), 0);
-      std::sort(by_closeness.begin(), by_closeness.end(), [&](auto a, auto b) {
-        return z[a].real() > z[b].real();
-      });
+      std::sort(by_closeness.begin(),
+                by_closeness.end(),
+                [&](auto a, auto b) { return z[a].real() > z[b].real(); });
       const unsigned int count
         = std::max<unsigned int>(std::lround(n / 5.), std::min(100u, n));
       std::vector<unsigned int> fixed_x;
@@ -178,7 +181,7 @@ namespace sulcus
       // The Beltrami solver's matrix for mu = mu(g -> surface) is the
       // cotangent Laplacian of the surface (see compute_disk_map()).
       const auto &matrices = laplacian;
-      PlanarMap on_axis = g;
+      PlanarMap   on_axis  = g;
       for (const unsigned int v : loop)
         on_axis[v] = Complex(g[v].real(), 0);
       FixedPatternSolver solve_x(faces, n, fixed_x), solve_y(faces, n, fixed_y);
@@ -186,11 +189,10 @@ namespace sulcus
       solve_y.factorise(matrices);
       const auto x = solve_x.solve(to_pairs(g, fixed_x));
       const auto y = solve_y.solve(to_pairs(on_axis, fixed_y));
-      result.seconds_solver += solve_x.seconds_analyse
-                               + solve_x.seconds_factorise
-                               + solve_x.seconds_solve + solve_y.seconds_analyse
-                               + solve_y.seconds_factorise
-                               + solve_y.seconds_solve;
+      result.seconds_solver
+        += solve_x.seconds_analyse + solve_x.seconds_factorise
+           + solve_x.seconds_solve + solve_y.seconds_analyse
+           + solve_y.seconds_factorise + solve_y.seconds_solve;
       PlanarMap disk(n);
       for (unsigned int v = 0; v < n; ++v)
       {
@@ -218,8 +220,8 @@ namespace sulcus
                           const FixedPatternSolver        &boundary_solver,
                           DiskMap                         &result)
     {
-      const unsigned int n     = mesh.n_vertices();
-      const auto        &faces = mesh.triangles();
+      const unsigned int        n     = mesh.n_vertices();
+      const auto               &faces = mesh.triangles();
       std::vector<unsigned int> mirror(n);
       unsigned int              n_filled = n;
       for (unsigned int v = 0; v < n; ++v)
@@ -239,7 +241,8 @@ namespace sulcus
       std::vector<unsigned int>           fixed_far;
       std::size_t                         centre_face = 0;
       PlanarMap                           best        = z;
-      double energy = mean_abs(beltrami_coefficients(faces, z, mesh.vertices()));
+      double                              energy
+        = mean_abs(beltrami_coefficients(faces, z, mesh.vertices()));
       for (unsigned int iteration = 0; iteration < options.max_iterations;
            ++iteration)
       {
@@ -250,9 +253,8 @@ namespace sulcus
         // those around the centre, and the matrix, the pinned set and thus
         // the factorisation stay the same: each further iteration costs
         // one solve.
-        const auto centroid = [&](std::size_t f) {
-          return (z[faces[f][0]] + z[faces[f][1]] + z[faces[f][2]]) / 3.;
-        };
+        const auto centroid = [&](std::size_t f)
+        { return (z[faces[f][0]] + z[faces[f][1]] + z[faces[f][2]]) / 3.; };
         if (iteration == 0)
           for (std::size_t f = 1; f < faces.size(); ++f)
             if (std::abs(centroid(f)) < std::abs(centroid(centre_face)))
@@ -318,7 +320,7 @@ namespace sulcus
         // the tolerance (it may also rise a little: the pinned far field
         // limits what the iterations can reach).
         const bool converged = next_energy > energy - options.tolerance;
-        energy = std::min(energy, next_energy);
+        energy               = std::min(energy, next_energy);
         if (converged)
           break;
       }
@@ -341,14 +343,15 @@ namespace sulcus
    * disk fixed, which embeds the patch when its rim is star-shaped, with
    * more rings on each attempt. Returns the number of vertices moved.
    */
-unsigned int
-untangle(const TriangleMesh              &mesh,
-         PlanarMap                       &z,
-         const std::vector<unsigned int> &also_fixed,
-         double                          &solver_seconds)
-{
-    const auto &faces = mesh.triangles();
-    const auto  flipped = [&]() {
+  unsigned int
+  untangle(const TriangleMesh              &mesh,
+           PlanarMap                       &z,
+           const std::vector<unsigned int> &also_fixed,
+           double                          &solver_seconds)
+  {
+    const auto &faces   = mesh.triangles();
+    const auto  flipped = [&]()
+    {
       std::vector<unsigned int> f;
       for (unsigned int i = 0; i < faces.size(); ++i)
         if (!(signed_area2(z[faces[i][0]], z[faces[i][1]], z[faces[i][2]]) > 0))
@@ -422,7 +425,6 @@ untangle(const TriangleMesh              &mesh,
 
 
 
-
   std::vector<Complex>
   beltrami_coefficients(const Triangles                     &faces,
                         const PlanarMap                     &domain,
@@ -441,7 +443,7 @@ untangle(const TriangleMesh              &mesh,
                  E2 = target[t[2]] - target[t[0]];
       const auto fu = (E1 * e2.imag() - E2 * e1.imag()) / det;
       const auto fv = (E2 * e1.real() - E1 * e2.real()) / det;
-      mu[f] = metric_beltrami(fu * fu, fu * fv, fv * fv);
+      mu[f]         = metric_beltrami(fu * fu, fu * fv, fv * fv);
     }
     return mu;
   }
@@ -462,13 +464,13 @@ untangle(const TriangleMesh              &mesh,
       const double det = e1.real() * e2.imag() - e1.imag() * e2.real();
       if (det == 0)
         continue;
-      const Complex E1 = target[t[1]] - target[t[0]],
-                    E2 = target[t[2]] - target[t[0]];
-      const Complex fu = (E1 * e2.imag() - E2 * e1.imag()) / det;
-      const Complex fv = (E2 * e1.real() - E1 * e2.real()) / det;
-      const Complex fz = 0.5 * (fu - Complex(0, 1) * fv),
+      const Complex E1    = target[t[1]] - target[t[0]],
+                    E2    = target[t[2]] - target[t[0]];
+      const Complex fu    = (E1 * e2.imag() - E2 * e1.imag()) / det;
+      const Complex fv    = (E2 * e1.real() - E1 * e2.real()) / det;
+      const Complex fz    = 0.5 * (fu - Complex(0, 1) * fv),
                     fzbar = 0.5 * (fu + Complex(0, 1) * fv);
-      mu[f] = std::abs(fz) > 0 ? fzbar / fz : Complex(1e300, 0);
+      mu[f]               = std::abs(fz) > 0 ? fzbar / fz : Complex(1e300, 0);
     }
     return mu;
   }
@@ -498,13 +500,12 @@ untangle(const TriangleMesh              &mesh,
       if (area2 == 0)
         continue;
       // Gradients of the barycentric coordinates times 2 * signed area.
-      const double gx[3] = {p1.imag() - p2.imag(),
-                            p2.imag() - p0.imag(),
-                            p0.imag() - p1.imag()};
-      const double gy[3] = {p2.real() - p1.real(),
-                            p0.real() - p2.real(),
-                            p1.real() - p0.real()};
-      const auto entry = [&](unsigned int a, unsigned int b) {
+      const double gx[3]
+        = {p1.imag() - p2.imag(), p2.imag() - p0.imag(), p0.imag() - p1.imag()};
+      const double gy[3]
+        = {p2.real() - p1.real(), p0.real() - p2.real(), p1.real() - p0.real()};
+      const auto entry = [&](unsigned int a, unsigned int b)
+      {
         return (a11 * gx[a] * gx[b] + a12 * (gx[a] * gy[b] + gy[a] * gx[b])
                 + a22 * gy[a] * gy[b])
                / (2 * std::abs(area2));
@@ -533,7 +534,7 @@ untangle(const TriangleMesh              &mesh,
       const dealii::Tensor<1, 3> e[3] = {points[t[2]] - points[t[1]],
                                          points[t[0]] - points[t[2]],
                                          points[t[1]] - points[t[0]]};
-      const double area4 = 2 * cross_product_3d(e[0], e[1]).norm();
+      const double area4              = 2 * cross_product_3d(e[0], e[1]).norm();
       if (area4 == 0)
         continue;
       k[f] = {{e[0] * e[0] / area4,
@@ -603,7 +604,9 @@ untangle(const TriangleMesh              &mesh,
       = options.method == DiskMapMethod::tutte
           ? uniform_face_matrices(mesh.triangles())
           : cotangent_face_matrices(mesh.triangles(), mesh.vertices());
-    FixedPatternSolver boundary_solver(mesh.triangles(), mesh.n_vertices(), loop);
+    FixedPatternSolver boundary_solver(mesh.triangles(),
+                                       mesh.n_vertices(),
+                                       loop);
     boundary_solver.factorise(laplacian);
     const PlanarMap circle = boundary_on_circle(mesh, loop);
     result.z = to_complex(boundary_solver.solve(to_pairs(circle, loop)));
@@ -613,7 +616,8 @@ untangle(const TriangleMesh              &mesh,
 
     if (options.method == DiskMapMethod::fast)
     {
-      PlanarMap north = north_pole_step(mesh, loop, laplacian, result.z, result);
+      PlanarMap north
+        = north_pole_step(mesh, loop, laplacian, result.z, result);
       note_untangled(result, untangle(mesh, north, {}, result.seconds_solver));
       result.mean_abs_mu_history.push_back(mean_abs(
         beltrami_coefficients(mesh.triangles(), north, mesh.vertices())));
@@ -624,7 +628,8 @@ untangle(const TriangleMesh              &mesh,
       // nearly flat disk the harmonic map is already exact to 4e-6 and the
       // pinned far field of the north-pole step costs more than it gains.
       const double harmonic = result.mean_abs_mu_history.front();
-      if (mean_abs(beltrami_coefficients(mesh.triangles(), south, mesh.vertices()))
+      if (mean_abs(
+            beltrami_coefficients(mesh.triangles(), south, mesh.vertices()))
           < harmonic)
         result.z = south;
     }
@@ -658,13 +663,15 @@ untangle(const TriangleMesh              &mesh,
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       const auto &t = faces[f];
-      plane_total += (plane[f] = std::abs(signed_area2(z[t[0]], z[t[1]], z[t[2]])));
+      plane_total
+        += (plane[f] = std::abs(signed_area2(z[t[0]], z[t[1]], z[t[2]])));
       surface_total += (surface[f] = mesh.face_area_normal(f).norm());
     }
     double sum = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const double ratio = (plane[f] / plane_total) / (surface[f] / surface_total);
+      const double ratio
+        = (plane[f] / plane_total) / (surface[f] / surface_total);
       sum += ratio > 0 ? std::abs(std::log(ratio)) : 1e3;
     }
     return sum / faces.size();
@@ -675,10 +682,10 @@ untangle(const TriangleMesh              &mesh,
   DiskDistortion
   measure_distortion(const TriangleMesh &mesh, const PlanarMap &z)
   {
-    DiskDistortion d;
-    const auto    &faces = mesh.triangles();
-    const auto     mu    = beltrami_coefficients(faces, z, mesh.vertices());
-    double         plane_total = 0, surface_total = 0;
+    DiskDistortion      d;
+    const auto         &faces = mesh.triangles();
+    const auto          mu = beltrami_coefficients(faces, z, mesh.vertices());
+    double              plane_total = 0, surface_total = 0;
     std::vector<double> plane(faces.size()), surface(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
@@ -692,18 +699,20 @@ untangle(const TriangleMesh              &mesh,
       for (unsigned int c = 0; c < 3; ++c)
       {
         const unsigned int a = t[c], b = t[(c + 1) % 3], e = t[(c + 2) % 3];
-        const auto   u = mesh.vertex(b) - mesh.vertex(a),
-                   v = mesh.vertex(e) - mesh.vertex(a);
+        const auto         u = mesh.vertex(b) - mesh.vertex(a),
+                   v         = mesh.vertex(e) - mesh.vertex(a);
         const double on_surface
           = std::atan2(cross_product_3d(u, v).norm(), u * v);
-        const double in_disk = std::abs(std::arg((z[e] - z[a]) / (z[b] - z[a])));
-        d.angle_error_deg.push_back(std::abs(in_disk - on_surface) * 180 / M_PI);
+        const double in_disk
+          = std::abs(std::arg((z[e] - z[a]) / (z[b] - z[a])));
+        d.angle_error_deg.push_back(std::abs(in_disk - on_surface) * 180
+                                    / M_PI);
       }
     }
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const double ratio = (std::abs(plane[f]) / plane_total)
-                           / (surface[f] / surface_total);
+      const double ratio
+        = (std::abs(plane[f]) / plane_total) / (surface[f] / surface_total);
       d.log_area_ratio.push_back(ratio > 0 ? std::log(ratio) : -1e3);
       d.area_distortion += std::abs(d.log_area_ratio.back());
       d.abs_mu.push_back(std::abs(mu[f]));
@@ -732,9 +741,10 @@ untangle(const TriangleMesh              &mesh,
     double              surface_total = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
       surface_total += (surface[f] = 0.5 * mesh.face_area_normal(f).norm());
-    const auto objective = [&](const std::vector<std::size_t> &subset,
-                               const Complex                   a) {
-      double total = 0, sum = 0;
+    const auto objective
+      = [&](const std::vector<std::size_t> &subset, const Complex a)
+    {
+      double              total = 0, sum = 0;
       std::vector<double> plane(subset.size());
       double              sub_surface = 0;
       for (std::size_t k = 0; k < subset.size(); ++k)
@@ -754,9 +764,8 @@ untangle(const TriangleMesh              &mesh,
       }
       return sum / subset.size();
     };
-    const auto centre = [](const std::array<double, 2> &w) {
-      return Complex(w[0], w[1]) / std::sqrt(1 + w[0] * w[0] + w[1] * w[1]);
-    };
+    const auto centre = [](const std::array<double, 2> &w)
+    { return Complex(w[0], w[1]) / std::sqrt(1 + w[0] * w[0] + w[1] * w[1]); };
 
     std::vector<std::size_t> all(faces.size()), sample;
     std::iota(all.begin(), all.end(), 0);
@@ -770,34 +779,31 @@ untangle(const TriangleMesh              &mesh,
     {
       // w = 0.577 (1, 0) etc. put the first a at radius 0.5.
       const std::array<double, 2> w0
-        = start < 0 ? std::array<double, 2>{{0, 0}}
-                    : std::array<double, 2>{{0.577 * std::cos(start * M_PI / 3),
-                                             0.577 * std::sin(start * M_PI / 3)}};
+        = start < 0
+            ? std::array<double, 2>{{0, 0}}
+            : std::array<double, 2>{{0.577 * std::cos(start * M_PI / 3),
+                                     0.577 * std::sin(start * M_PI / 3)}};
       double     value = 0;
-      const auto w     = nelder_mead<2>(
-        [&](const std::array<double, 2> &x) {
-          return objective(sample, centre(x));
-        },
-        w0,
-        0.2,
-        200,
-        1e-7,
-        value);
+      const auto w     = nelder_mead<2>([&](const std::array<double, 2> &x)
+                                    { return objective(sample, centre(x)); },
+                                    w0,
+                                    0.2,
+                                    200,
+                                    1e-7,
+                                    value);
       if (value < best_value)
         best_value = value, best = w;
     }
     if (sample.size() < all.size())
     {
       double value = 0;
-      best         = nelder_mead<2>(
-        [&](const std::array<double, 2> &x) {
-          return objective(all, centre(x));
-        },
-        best,
-        0.02,
-        40,
-        1e-7,
-        value);
+      best         = nelder_mead<2>([&](const std::array<double, 2> &x)
+                            { return objective(all, centre(x)); },
+                            best,
+                            0.02,
+                            40,
+                            1e-7,
+                            value);
     }
     return objective(all, centre(best)) < objective(all, 0.) ? centre(best)
                                                              : Complex(0);

@@ -20,13 +20,14 @@ namespace sulcus
     }
 
     /** The local vertex pairs of the six stored entries of a FaceMatrix. */
-    constexpr unsigned int entry_pair[6][2] = {
-      {0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
+    constexpr unsigned int entry_pair[6][2]
+      = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
 
     /** CHOLMOD reports through its status; no printing from the library. */
     void
     silent_error_handler(int, const char *, int, const char *)
-    {}
+    {
+    }
   } // namespace
 
 
@@ -66,9 +67,9 @@ namespace sulcus
     const std::vector<std::array<unsigned int, 3>> &faces,
     const unsigned int                              n_vertices,
     const std::vector<unsigned int>                &fixed)
-    : cholmod(std::make_unique<Cholmod>())
-    , n_vertices(n_vertices)
-    , number(n_vertices, 0)
+      : cholmod(std::make_unique<Cholmod>())
+      , n_vertices(n_vertices)
+      , number(n_vertices, 0)
   {
     const auto start = Clock::now();
     for (unsigned int k = 0; k < fixed.size(); ++k)
@@ -105,7 +106,8 @@ namespace sulcus
       column_count[c + 1] += column_count[c];
     std::vector<std::pair<unsigned int, std::size_t>> bucket(
       column_count.back());
-    std::vector<unsigned int> fill(column_count.begin(), column_count.end() - 1);
+    std::vector<unsigned int> fill(column_count.begin(),
+                                   column_count.end() - 1);
     std::vector<std::pair<std::pair<unsigned int, unsigned int>, std::size_t>>
       couplings;
     for (std::size_t f = 0; f < faces.size(); ++f)
@@ -114,8 +116,8 @@ namespace sulcus
         const int i = number[faces[f][entry_pair[e][0]]],
                   j = number[faces[f][entry_pair[e][1]]];
         if (i >= 0 && j >= 0)
-          bucket[fill[std::min(i, j)]++] = {unsigned(std::max(i, j)),
-                                            6 * f + e};
+          bucket[fill[std::min(i, j)]++]
+            = {unsigned(std::max(i, j)), 6 * f + e};
         else if (i >= 0 || j >= 0)
           couplings.push_back(
             {{unsigned(std::max(i, j)), unsigned(-1 - std::min(i, j))},
@@ -151,7 +153,7 @@ namespace sulcus
     }
     coupling_value.assign(coupling.size(), 0);
 
-    auto &c        = cholmod->common;
+    auto &c         = cholmod->common;
     cholmod->matrix = cholmod_allocate_sparse(
       free_count, free_count, rows.size(), true, true, -1, CHOLMOD_REAL, &c);
     if (!cholmod->matrix)
@@ -209,11 +211,10 @@ namespace sulcus
   FixedPatternSolver::solve(
     const std::vector<std::array<double, 2>> &fixed_values) const
   {
-    const auto start = Clock::now();
-    auto      &c     = cholmod->common;
-    cholmod_dense *rhs =
-      cholmod_zeros(free_count, 2, CHOLMOD_REAL, &c);
-    double *b = static_cast<double *>(rhs->x);
+    const auto     start = Clock::now();
+    auto          &c     = cholmod->common;
+    cholmod_dense *rhs   = cholmod_zeros(free_count, 2, CHOLMOD_REAL, &c);
+    double        *b     = static_cast<double *>(rhs->x);
     for (std::size_t k = 0; k < coupling.size(); ++k)
       for (unsigned int d = 0; d < 2; ++d)
         b[d * free_count + coupling[k].first]

@@ -19,7 +19,8 @@ namespace sulcus
   {
     /** Cumulative surface length along a curve, as fractions of the total. */
     std::vector<double>
-    length_fractions(const TriangleMesh &mesh, const std::vector<unsigned int> &c)
+    length_fractions(const TriangleMesh              &mesh,
+                     const std::vector<unsigned int> &c)
     {
       std::vector<double> s(c.size(), 0.);
       for (std::size_t k = 1; k < c.size(); ++k)
@@ -39,16 +40,15 @@ namespace sulcus
     {
       if (curve.size() == 1)
         return z[curve[0]];
-      const std::size_t j
-        = std::min<std::size_t>(std::upper_bound(fractions.begin(),
-                                                 fractions.end(),
-                                                 t)
-                                  - fractions.begin(),
-                                curve.size() - 1);
+      const std::size_t j = std::min<std::size_t>(
+        std::upper_bound(fractions.begin(), fractions.end(), t)
+          - fractions.begin(),
+        curve.size() - 1);
       const std::size_t i     = j == 0 ? 0 : j - 1;
       const double      width = fractions[i + 1] - fractions[i];
       const double      u     = width > 0 ? (t - fractions[i]) / width : 0;
-      return z[curve[i]] + std::clamp(u, 0., 1.) * (z[curve[i + 1]] - z[curve[i]]);
+      return z[curve[i]]
+             + std::clamp(u, 0., 1.) * (z[curve[i + 1]] - z[curve[i]]);
     }
 
     double
@@ -63,7 +63,9 @@ namespace sulcus
 
     /** Averages a face field to the vertices and back, @p passes times. */
     void
-    smooth(const TriangleMesh &mesh, std::vector<Complex> &mu, unsigned int passes)
+    smooth(const TriangleMesh   &mesh,
+           std::vector<Complex> &mu,
+           unsigned int          passes)
     {
       std::vector<Complex> at_vertex(mesh.n_vertices());
       for (unsigned int pass = 0; pass < passes; ++pass)
@@ -71,7 +73,7 @@ namespace sulcus
         for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
         {
           const auto [first, last] = mesh.vertex_faces(v);
-          Complex sum = 0;
+          Complex sum              = 0;
           for (auto f = first; f != last; ++f)
             sum += mu[*f];
           at_vertex[v] = sum / double(last - first);
@@ -97,12 +99,14 @@ namespace sulcus
     {
       std::vector<Complex> at, shift;
       for (const auto &t : targets)
-        at.push_back(domain[t.vertex]), shift.push_back(t.target - domain[t.vertex]);
+        at.push_back(domain[t.vertex]),
+          shift.push_back(t.target - domain[t.vertex]);
       const std::size_t stride = std::max<std::size_t>(1, loop.size() / 256);
       for (std::size_t k = 0; k < loop.size(); k += stride)
         at.push_back(domain[loop[k]]), shift.push_back(0.);
       const unsigned int m      = at.size();
-      const auto         kernel = [](const Complex &a, const Complex &b) {
+      const auto         kernel = [](const Complex &a, const Complex &b)
+      {
         const double r2 = std::norm(a - b);
         return r2 > 0 ? 0.5 * r2 * std::log(r2) : 0.;
       };
@@ -124,9 +128,9 @@ namespace sulcus
       PlanarMap warped(domain.size());
       for (std::size_t v = 0; v < domain.size(); ++v)
       {
-        const Complex &z = domain[v];
+        const Complex &z  = domain[v];
         double         dx = wx[m] + wx[m + 1] * z.real() + wx[m + 2] * z.imag(),
-               dy = wy[m] + wy[m + 1] * z.real() + wy[m + 2] * z.imag();
+               dy         = wy[m] + wy[m + 1] * z.real() + wy[m + 2] * z.imag();
         for (unsigned int i = 0; i < m; ++i)
         {
           const double k = kernel(z, at[i]);
@@ -168,8 +172,10 @@ namespace sulcus
         if (index < 0 || index >= long(n_vertices))
           throw InputError(file,
                            number,
-                           "vertex " + word + " does not exist (the surface "
-                             "has " + std::to_string(n_vertices)
+                           "vertex " + word
+                             + " does not exist (the surface "
+                               "has "
+                             + std::to_string(n_vertices)
                              + " vertices, numbered from 0)");
         curve.push_back(index);
       }
@@ -227,8 +233,9 @@ namespace sulcus
     if (curves_a.size() != curves_b.size())
       throw InputError(source,
                        0,
-                       "the landmark files have " + std::to_string(curves_a.size())
-                         + " and " + std::to_string(curves_b.size())
+                       "the landmark files have "
+                         + std::to_string(curves_a.size()) + " and "
+                         + std::to_string(curves_b.size())
                          + " curves; curve k of one is matched with curve k "
                            "of the other, so the counts must agree");
     std::vector<LandmarkTarget> targets;
@@ -246,7 +253,8 @@ namespace sulcus
       // vertex paths pinned onto each other vertex by vertex force folds.
       double length = 0;
       for (std::size_t i = 1; i < curves_a[k].size(); ++i)
-        length += a.vertex(curves_a[k][i]).distance(a.vertex(curves_a[k][i - 1]));
+        length
+          += a.vertex(curves_a[k][i]).distance(a.vertex(curves_a[k][i - 1]));
       const double spacing = length > 0 ? pin_spacing / length : 1;
       double       last    = -1;
       for (std::size_t i = 0; i < curves_a[k].size(); ++i)
@@ -267,13 +275,15 @@ namespace sulcus
   fit_disk_automorphism(const PlanarMap                   &z,
                         const std::vector<LandmarkTarget> &targets)
   {
-    const auto transform = [](const std::array<double, 3> &p) {
+    const auto transform = [](const std::array<double, 3> &p)
+    {
       DiskAutomorphism m;
       m.centre = Complex(p[1], p[2]) / std::sqrt(1 + p[1] * p[1] + p[2] * p[2]);
       m.rotation = p[0];
       return m;
     };
-    const auto misfit = [&](const std::array<double, 3> &p) {
+    const auto misfit = [&](const std::array<double, 3> &p)
+    {
       const DiskAutomorphism m   = transform(p);
       double                 sum = 0;
       for (const auto &t : targets)
@@ -307,7 +317,7 @@ namespace sulcus
     r.landmark_error_initial = mean_distance(z, targets);
 
     // Rough alignment by a disk automorphism fitted to the landmarks.
-    r.alignment = fit_disk_automorphism(z, targets);
+    r.alignment       = fit_disk_automorphism(z, targets);
     PlanarMap &domain = aligned_domain;
     domain.resize(z.size());
     for (std::size_t v = 0; v < z.size(); ++v)
@@ -326,13 +336,16 @@ namespace sulcus
     }
     FixedPatternSolver   solver(mesh.triangles(), mesh.n_vertices(), fixed);
     const auto           loop = ordered_boundary_loops(mesh)[0];
-    std::vector<Complex> mu   = beltrami_coefficients(
-      mesh.triangles(), domain, thin_plate_warp(domain, loop, targets));
+    std::vector<Complex> mu
+      = beltrami_coefficients(mesh.triangles(),
+                              domain,
+                              thin_plate_warp(domain, loop, targets));
     smooth(mesh, mu, options.smoothing_passes);
     for (auto &m : mu)
       if (std::abs(m) > options.mu_cap)
         m *= options.mu_cap / std::abs(m);
-    const auto           solve = [&]() {
+    const auto solve = [&]()
+    {
       solver.factorise(
         beltrami_face_matrices(mesh.triangles(), domain, mu, options.mu_cap));
       const auto xy = solver.solve(values);
@@ -341,15 +354,17 @@ namespace sulcus
         f[v] = Complex(xy[v][0], xy[v][1]);
       return f;
     };
-    r.z = solve();
-    const auto count_flips = [&](const PlanarMap &f) {
+    r.z                    = solve();
+    const auto count_flips = [&](const PlanarMap &f)
+    {
       unsigned int n = 0;
       for (const auto &t : mesh.triangles())
         if (!(signed_area2(f[t[0]], f[t[1]], f[t[2]]) > 0))
           ++n;
       return n;
     };
-    for (r.iterations = 1; r.iterations <= options.max_iterations; ++r.iterations)
+    for (r.iterations = 1; r.iterations <= options.max_iterations;
+         ++r.iterations)
     {
       auto next = beltrami_coefficients(mesh.triangles(), domain, r.z);
       smooth(mesh, next, options.smoothing_passes);
@@ -374,22 +389,22 @@ namespace sulcus
       std::vector<unsigned int> landmarks;
       for (const auto &t : targets)
         landmarks.push_back(t.vertex);
-      PlanarMap    untangled      = r.z;
-      double       solver_seconds = 0;
-      const auto   moved = untangle(mesh, untangled, landmarks, solver_seconds);
+      PlanarMap  untangled      = r.z;
+      double     solver_seconds = 0;
+      const auto moved = untangle(mesh, untangled, landmarks, solver_seconds);
       if (count_flips(untangled) < count_flips(r.z))
         r.z = untangled, r.untangled_vertices = moved;
     }
     r.landmark_error = mean_distance(r.z, targets);
-    r.flips = count_flips(r.z);
+    r.flips          = count_flips(r.z);
     for (const auto &m : beltrami_coefficients(mesh.triangles(), domain, r.z))
     {
       r.mean_abs_mu += std::abs(m) / mesh.n_faces();
       r.max_abs_mu = std::max(r.max_abs_mu, std::abs(m));
     }
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now()
-                                              - start)
-                  .count();
+    r.seconds
+      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
     return r;
   }
 } // namespace sulcus

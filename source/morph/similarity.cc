@@ -8,8 +8,8 @@
 namespace sulcus
 {
   PlanarLocator::PlanarLocator(const Triangles &faces, const PlanarMap &z)
-    : faces(faces)
-    , z(z)
+      : faces(faces)
+      , z(z)
   {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const auto &w : z)
@@ -21,10 +21,14 @@ namespace sulcus
     lower               = Complex(x0, y0);
     const double n      = std::max(1., std::sqrt(double(faces.size())));
     cell                = extent / n * 1.000001;
-    nx = std::max(1u, unsigned(std::ceil((x1 - x0) / cell)));
-    ny = std::max(1u, unsigned(std::ceil((y1 - y0) / cell)));
-    const auto range = [&](const auto &t, unsigned int &i0, unsigned int &i1,
-                           unsigned int &j0, unsigned int &j1) {
+    nx                  = std::max(1u, unsigned(std::ceil((x1 - x0) / cell)));
+    ny                  = std::max(1u, unsigned(std::ceil((y1 - y0) / cell)));
+    const auto range    = [&](const auto   &t,
+                           unsigned int &i0,
+                           unsigned int &i1,
+                           unsigned int &j0,
+                           unsigned int &j1)
+    {
       double a = 1e300, b = -1e300, c = 1e300, d = -1e300;
       for (const unsigned int v : t)
       {
@@ -90,9 +94,9 @@ namespace sulcus
       const double d = std::norm(p - (u + t * (v - u)));
       if (d < best)
       {
-        best            = d;
-        l               = {{0, 0, 0}};
-        l[e]            = 1 - t;
+        best           = d;
+        l              = {{0, 0, 0}};
+        l[e]           = 1 - t;
         l[(e + 1) % 3] = t;
       }
     }
@@ -107,7 +111,7 @@ namespace sulcus
     const Complex q = (p - lower) / cell;
     const int     i = std::clamp(int(std::floor(q.real())), 0, int(nx) - 1),
               j     = std::clamp(int(std::floor(q.imag())), 0, int(ny) - 1);
-    unsigned int          best = 0;
+    unsigned int          best          = 0;
     double                best_distance = 1e300;
     std::array<double, 3> l, best_l{{1, 0, 0}};
     // Rings of buckets around the point's, until no closer triangle can be.
@@ -119,7 +123,8 @@ namespace sulcus
           if (std::max(std::abs(ii - i), std::abs(jj - j)) != ring || ii < 0
               || jj < 0 || ii >= int(nx) || jj >= int(ny))
             continue;
-          for (unsigned int k = start[jj * nx + ii]; k < start[jj * nx + ii + 1];
+          for (unsigned int k = start[jj * nx + ii];
+               k < start[jj * nx + ii + 1];
                ++k)
           {
             const double d = distance_to(items[k], p, l);
@@ -166,8 +171,8 @@ namespace sulcus
     std::vector<double> values(at.size());
     for (std::size_t k = 0; k < at.size(); ++k)
     {
-      const auto [f, l] = locator.locate(at[k]);
-      const auto &t     = faces[f];
+      const auto [f, l]    = locator.locate(at[k]);
+      const auto        &t = faces[f];
       const unsigned int corner
         = std::max_element(l.begin(), l.end()) - l.begin();
       // At a vertex (to round-off) its value is taken exactly, so that a
@@ -175,7 +180,8 @@ namespace sulcus
       if (interpolation == Interpolation::nearest || l[corner] > 1 - 1e-12)
         values[k] = field[t[corner]];
       else
-        values[k] = l[0] * field[t[0]] + l[1] * field[t[1]] + l[2] * field[t[2]];
+        values[k]
+          = l[0] * field[t[0]] + l[1] * field[t[1]] + l[2] * field[t[2]];
     }
     return values;
   }
@@ -221,7 +227,8 @@ namespace sulcus
       for (std::size_t v = 0; v < at.size(); ++v)
         moved[v] = turn * (k % 2 ? std::conj(at[v]) : at[v]);
       const auto s = similarity_indices(
-        field_a, interpolate_field(locator, faces, field_b, moved, interpolation));
+        field_a,
+        interpolate_field(locator, faces, field_b, moved, interpolation));
       mean.p1 += s.p1 / samples;
       mean.p2 += s.p2 / samples;
       mean.pinf += s.pinf / samples;

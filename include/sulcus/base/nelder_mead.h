@@ -20,11 +20,11 @@ namespace sulcus
   template <std::size_t n>
   std::array<double, n>
   nelder_mead(const std::function<double(const std::array<double, n> &)> &f,
-              const std::array<double, n> &x0,
-              const double                 step,
-              const unsigned int           max_evaluations,
-              const double                 tolerance,
-              double                      &best_value)
+              const std::array<double, n>                                &x0,
+              const double                                                step,
+              const unsigned int max_evaluations,
+              const double       tolerance,
+              double            &best_value)
   {
     using Point = std::array<double, n>;
     std::array<Point, n + 1>  x;
@@ -49,9 +49,9 @@ namespace sulcus
       std::array<std::size_t, n + 1> order;
       for (std::size_t i = 0; i <= n; ++i)
         order[i] = i;
-      std::sort(order.begin(), order.end(), [&](auto a, auto b) {
-        return fx[a] < fx[b];
-      });
+      std::sort(order.begin(),
+                order.end(),
+                [&](auto a, auto b) { return fx[a] < fx[b]; });
       const std::size_t best = order[0], worst = order[n],
                         second = order[n - 1];
       if (std::abs(fx[worst] - fx[best])
@@ -81,10 +81,9 @@ namespace sulcus
         x[worst] = reflected, fx[worst] = fr;
         continue;
       }
-      const Point contracted =
-        fr < fx[worst] ? along(centroid, reflected, 0.5)
-                       : along(centroid, x[worst], 0.5);
-      const double fc = f(contracted);
+      const Point  contracted = fr < fx[worst] ? along(centroid, reflected, 0.5)
+                                               : along(centroid, x[worst], 0.5);
+      const double fc         = f(contracted);
       ++evaluations;
       if (fc < std::min(fr, fx[worst]))
       {
@@ -99,8 +98,9 @@ namespace sulcus
           ++evaluations;
         }
     }
-    const std::size_t best = std::min_element(fx.begin(), fx.end()) - fx.begin();
-    best_value             = fx[best];
+    const std::size_t best
+      = std::min_element(fx.begin(), fx.end()) - fx.begin();
+    best_value = fx[best];
     return x[best];
   }
 } // namespace sulcus

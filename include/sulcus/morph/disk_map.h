@@ -120,7 +120,7 @@ namespace sulcus
     /** Mean |mu| after the initial map and after each iteration. */
     std::vector<double> mean_abs_mu_history;
     /** The Möbius centre of the area correction (0 if none). */
-    Complex      mobius_centre = 0;
+    Complex      mobius_centre          = 0;
     double       area_distortion_before = 0, area_distortion_after = 0;
     double       seconds_total = 0, seconds_solver = 0, seconds_mobius = 0;
     unsigned int solver_unknowns = 0;
@@ -163,10 +163,10 @@ namespace sulcus
     /** log of (disk area share / surface area share) per face. */
     std::vector<double> log_area_ratio;
     std::vector<double> abs_mu;
-    double       mean_abs_angle_deg = 0, max_abs_angle_deg = 0;
-    double       mean_abs_mu = 0, max_abs_mu = 0;
-    double       area_distortion = 0;
-    unsigned int flips           = 0;
+    double              mean_abs_angle_deg = 0, max_abs_angle_deg = 0;
+    double              mean_abs_mu = 0, max_abs_mu = 0;
+    double              area_distortion = 0;
+    unsigned int        flips           = 0;
   };
 
   DiskDistortion

@@ -33,7 +33,8 @@ namespace sulcus
     ~FixedPatternSolver();
     FixedPatternSolver(const FixedPatternSolver &) = delete;
     FixedPatternSolver &
-    operator=(const FixedPatternSolver &) = delete;
+    operator=(const FixedPatternSolver &)
+      = delete;
 
     /**
      * Assembles K from one matrix per face (in the order of the faces
@@ -59,7 +60,7 @@ namespace sulcus
 
     /** Wall time spent in analysis, factorisation and solves so far. */
     double         seconds_analyse = 0, seconds_factorise = 0;
-    mutable double seconds_solve   = 0;
+    mutable double seconds_solve = 0;
 
   private:
     struct Cholmod;

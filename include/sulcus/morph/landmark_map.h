@@ -90,8 +90,8 @@ namespace sulcus
     PlanarMap z;
     /** The rough alignment by a disk automorphism. */
     DiskAutomorphism alignment;
-    double       landmark_error_initial = 0, landmark_error_aligned = 0,
-           landmark_error = 0;
+    double           landmark_error_initial = 0, landmark_error_aligned = 0,
+           landmark_error   = 0;
     unsigned int iterations = 0, flips = 0, untangled_vertices = 0;
     double       mean_abs_mu = 0, max_abs_mu = 0;
     double       seconds = 0;
@@ -107,8 +107,8 @@ namespace sulcus
    * Beltrami coefficient mu that sends the
    * landmarks to their targets and keeps the boundary on the circle,
    * compute the coefficient of the result, smooth it and cap |mu|, and
-   * repeat until mu settles and no triangle is flipped. Landmark errors are mean distances in the
-   * disk, before alignment, after it, and at the end.
+   * repeat until mu settles and no triangle is flipped. Landmark errors are
+   * mean distances in the disk, before alignment, after it, and at the end.
    * @p aligned_domain receives the moving disk after the rough alignment.
    */
   Registration

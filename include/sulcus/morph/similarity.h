@@ -34,7 +34,9 @@ namespace sulcus
 
     /** Barycentric coordinates and squared distance to face @p f. */
     double
-    distance_to(unsigned int f, const Complex &p, std::array<double, 3> &l) const;
+    distance_to(unsigned int           f,
+                const Complex         &p,
+                std::array<double, 3> &l) const;
   };
 
   enum class Interpolation
@@ -66,7 +68,8 @@ namespace sulcus
 
   /** Eq. (4) of Yin et al. for fields with values in [-1, 1]. */
   SimilarityIndices
-  similarity_indices(const std::vector<double> &a, const std::vector<double> &b);
+  similarity_indices(const std::vector<double> &a,
+                     const std::vector<double> &b);
 
   /**
    * The same indices with the second map turned by random rotations, half
