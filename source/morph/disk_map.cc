@@ -65,7 +65,10 @@ namespace sulcus
             && mesh.vertex_faces(v).second - mesh.vertex_faces(v).first == 1)
           fail("boundary vertex " + std::to_string(mesh.input_index(v))
                + " has a single face (remove such ears first)");
-      return ordered_boundary_loops(mesh)[0];
+      auto loop = ordered_boundary_loops(mesh)[0];
+      if (loop.size() == mesh.n_vertices())
+        fail("every vertex is on the boundary, so there is nothing to map");
+      return loop;
     }
 
     std::vector<std::array<double, 2>>
@@ -156,8 +159,13 @@ namespace sulcus
       std::sort(by_closeness.begin(),
                 by_closeness.end(),
                 [&](auto a, auto b) { return z[a].real() > z[b].real(); });
+      // A fifth of the vertices, at least 100, but on small meshes never
+      // all interior vertices: the y solve needs one free vertex.
+      const unsigned int interior = n - loop.size();
       const unsigned int count
-        = std::max<unsigned int>(std::lround(n / 5.), std::min(100u, n));
+        = std::min<unsigned int>(std::max<unsigned int>(std::lround(n / 5.),
+                                                        std::min(100u, n)),
+                                 interior - 1);
       std::vector<unsigned int> fixed_x;
       for (unsigned int k = 0; k < count && k < n; ++k)
         if (!mesh.on_boundary(by_closeness[k]))
@@ -614,7 +622,9 @@ namespace sulcus
     result.mean_abs_mu_history.push_back(mean_abs(
       beltrami_coefficients(mesh.triangles(), result.z, mesh.vertices())));
 
-    if (options.method == DiskMapMethod::fast)
+    // The north-pole step keeps some interior vertices and needs at least
+    // one more; a disk with fewer than two has nothing to improve.
+    if (options.method == DiskMapMethod::fast && result.solver_unknowns >= 2)
     {
       PlanarMap north
         = north_pole_step(mesh, loop, laplacian, result.z, result);
