@@ -20,11 +20,23 @@ namespace sulcus
   {
     using namespace command_tools;
 
-    /** Options of the subcommands that map surfaces to the disk. */
-    const std::set<std::string> disk_flags
-      = with(surface_flags, {"--no-area-correction"});
-    const std::set<std::string> disk_options
-      = with(surface_options, {"--cut", "--map", "--iterations"});
+    /**
+     * Options of the subcommands that map surfaces to the disk (functions,
+     * not globals: surface_flags lives in another file, whose static
+     * initialisation may come later).
+     */
+    std::set<std::string>
+    disk_flags()
+    {
+      return with(surface_flags, {"--no-area-correction"});
+    }
+
+    std::set<std::string>
+    disk_options(const std::set<std::string> &more)
+    {
+      return with(with(surface_options, {"--cut", "--map", "--iterations"}),
+                  more);
+    }
 
     unsigned int
     parse_axis(const std::string &name, const std::string &option)
@@ -513,8 +525,9 @@ namespace sulcus
   int
   diskmap_command(const std::vector<std::string> &args)
   {
-    const CommandLine cl(
-      args, disk_flags, with(disk_options, {"--out", "--png", "--histograms"}));
+    const CommandLine cl(args,
+                         disk_flags(),
+                         disk_options({"--out", "--png", "--histograms"}));
     cl.expect_positional(
       1,
       "sulcus-morph diskmap IN [--out OUT.(vtu|ply|csv|off)] "
@@ -548,23 +561,22 @@ namespace sulcus
   similarity_command(const std::vector<std::string> &args)
   {
     const CommandLine cl(args,
-                         disk_flags,
-                         with(disk_options,
-                              {"--landmarks-a",
-                               "--landmarks-b",
-                               "--pin-spacing",
-                               "--qc-iterations",
-                               "--qc-smoothing",
-                               "--qc-cap",
-                               "--field",
-                               "--mirror-b",
-                               "--interpolation",
-                               "--null-samples",
-                               "--seed",
-                               "--align-axis",
-                               "--align",
-                               "--out",
-                               "--png"}));
+                         disk_flags(),
+                         disk_options({"--landmarks-a",
+                                       "--landmarks-b",
+                                       "--pin-spacing",
+                                       "--qc-iterations",
+                                       "--qc-smoothing",
+                                       "--qc-cap",
+                                       "--field",
+                                       "--mirror-b",
+                                       "--interpolation",
+                                       "--null-samples",
+                                       "--seed",
+                                       "--align-axis",
+                                       "--align",
+                                       "--out",
+                                       "--png"}));
     cl.expect_positional(2,
                          "sulcus-morph similarity A B [--landmarks-a FA "
                          "--landmarks-b FB] [--field SI|Hrescaled] "
