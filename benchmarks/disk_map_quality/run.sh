@@ -57,6 +57,16 @@ if [ -d "$y" ]; then
     "$morph" similarity "$y/Human_left_wk34_real.off" "$work/copy.ply" --json 2> /dev/null > "$work/s"
     echo "human_wk34_left_vs_copy_${copy% *},SI,position,$(field s_p1 < "$work/s"),$(field s_p2 < "$work/s"),$(field s_pinf < "$work/s"),$(field null_p1 < "$work/s"),$(field null_p2 < "$work/s"),$(field null_pinf < "$work/s"),," | tee -a "$out"
   done
+  # Copies of hemispheres that need no repair (the hemisphere tool's
+  # halves of the human 23-week and macaque G135 brains).
+  for half in Human_wk23_whole.off MacaqueR_G135.ply; do
+    for copy in "smooth 1" "noise 0.02" "subdivide 1"; do
+      # shellcheck disable=SC2086
+      "$morph" perturb "$work/half-$half.ply" --$copy --out "$work/copy.ply" > /dev/null
+      "$morph" similarity "$work/half-$half.ply" "$work/copy.ply" --json 2> /dev/null > "$work/s"
+      echo "${half%%_*}_${half#*_}_left_half_vs_copy_${copy% *},SI,position,$(field s_p1 < "$work/s"),$(field s_p2 < "$work/s"),$(field s_pinf < "$work/s"),$(field null_p1 < "$work/s"),$(field null_p2 < "$work/s"),$(field null_pinf < "$work/s"),," | sed 's/\.off_left\|\.ply_left/_left/' | tee -a "$out"
+    done
+  done
   # The same copies compared vertex by vertex (their numbering is the
   # original's): what a perfect correspondence would score.
   "$morph" curvature "$y/Human_left_wk34_real.off" --out "$work/a.csv" > /dev/null
