@@ -5,7 +5,11 @@
 //  2. the grown state F = G is stress free for any N and s;
 //  3. the rate schedule: with constant h the time integral is exact;
 //  4. the surface distance: R-tree query = brute force over all faces,
-//     and the distance to a refined disk converges to 1 - |x|.
+//     and the distance to a refined disk converges to 1 - |x|;
+//  5. the disk map's linear algebra: the Beltrami solver's face matrix for
+//     the coefficient of a map equals the surface's cotangent Laplacian,
+//     a P1 map solves its own Beltrami system, and the CHOLMOD Dirichlet
+//     solver reproduces linear functions exactly.
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
@@ -13,6 +17,8 @@
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
+#include <sulcus/morph/disk_map.h>
+#include <sulcus/morph/fixed_pattern_solver.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/physics/neo_hookean_growth.h>
 
@@ -198,6 +204,118 @@ namespace
               << ", max |d - (1 - r)| = " << worst_exact << std::endl;
     }
   }
+
+  /** A jittered planar grid of n x n vertices on [0, 1]^2, two triangles a
+   * cell. */
+  std::pair<Triangles, PlanarMap>
+  jittered_grid(const unsigned int n)
+  {
+    Triangles faces;
+    PlanarMap z;
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        const bool   inner = i > 0 && j > 0 && i + 1 < n && j + 1 < n;
+        const double h     = 1. / (n - 1);
+        z.emplace_back(i * h + (inner ? uniform(-0.2, 0.2) * h : 0.),
+                       j * h + (inner ? uniform(-0.2, 0.2) * h : 0.));
+        if (i + 1 < n && j + 1 < n)
+        {
+          const unsigned int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+          faces.push_back({{a, b, d}});
+          faces.push_back({{a, d, c}});
+        }
+      }
+    return {faces, z};
+  }
+
+  void
+  check_disk_map_algebra()
+  {
+    // 1. Random planar triangles mapped to random surface triangles.
+    Triangles one   = {{{0, 1, 2}}};
+    double    worst = 0, scale = 0;
+    for (unsigned int k = 0; k < 1000; ++k)
+    {
+      PlanarMap             z = {Complex(0, 0),
+                                 Complex(uniform(0.5, 1.5), uniform(-0.3, 0.3)),
+                                 Complex(uniform(-0.3, 0.3), uniform(0.5, 1.5))};
+      std::vector<Point<3>> x;
+      for (unsigned int v = 0; v < 3; ++v)
+        x.emplace_back(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      const auto lbs
+        = beltrami_face_matrices(one, z, beltrami_coefficients(one, z, x), 1.);
+      const auto cot = cotangent_face_matrices(one, x);
+      for (unsigned int e = 0; e < 6; ++e)
+      {
+        worst = std::max(worst, std::abs(lbs[0][e] - cot[0][e]));
+        scale = std::max(scale, std::abs(cot[0][e]));
+      }
+    }
+    deallog << "Beltrami solver matrix for mu(z -> surface) = cotangent "
+               "Laplacian of the surface, 1000 random triangles, relative "
+               "error < 1e-10: "
+            << (worst < 1e-10 * scale ? "yes" : "NO") << std::endl;
+
+    // 2. A smooth planar map f, piecewise linear on a jittered grid: the
+    // Beltrami system with f's own coefficient has f's coordinates in its
+    // kernel at every interior vertex.
+    const auto [faces, z] = jittered_grid(9);
+    PlanarMap f(z.size());
+    for (std::size_t v = 0; v < z.size(); ++v)
+      f[v]
+        = z[v] + 0.2 * z[v] * z[v] + Complex(0, 0.3) * std::conj(z[v]) * z[v];
+    const auto          k = beltrami_face_matrices(faces,
+                                          z,
+                                          beltrami_coefficients(faces, z, f),
+                                          1.);
+    std::vector<double> rx(z.size(), 0.), ry(z.size(), 0.);
+    const unsigned int  pair[6][2]
+      = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
+    for (std::size_t t = 0; t < faces.size(); ++t)
+      for (unsigned int e = 0; e < 6; ++e)
+      {
+        const unsigned int a = faces[t][pair[e][0]], b = faces[t][pair[e][1]];
+        rx[a] += k[t][e] * f[b].real(), ry[a] += k[t][e] * f[b].imag();
+        if (a != b)
+          rx[b] += k[t][e] * f[a].real(), ry[b] += k[t][e] * f[a].imag();
+      }
+    double residual = 0;
+    for (unsigned int j = 1; j + 1 < 9; ++j)
+      for (unsigned int i = 1; i + 1 < 9; ++i)
+        residual = std::max(
+          {residual, std::abs(rx[j * 9 + i]), std::abs(ry[j * 9 + i])});
+    deallog << "a P1 map solves its own Beltrami system, residual < 1e-12: "
+            << (residual < 1e-12 ? "yes" : "NO") << std::endl;
+
+    // 3. Dirichlet data of a linear function on the boundary: the discrete
+    // harmonic extension is that function, for any triangle weights.
+    std::vector<unsigned int>          boundary;
+    std::vector<std::array<double, 2>> values;
+    for (unsigned int v = 0; v < z.size(); ++v)
+    {
+      const unsigned int i = v % 9, j = v / 9;
+      if (i == 0 || j == 0 || i == 8 || j == 8)
+      {
+        boundary.push_back(v);
+        values.push_back({{2 * z[v].real() - z[v].imag() + 1, z[v].imag()}});
+      }
+    }
+    FixedPatternSolver    solver(faces, z.size(), boundary);
+    std::vector<Point<3>> flat;
+    for (const auto &w : z)
+      flat.emplace_back(w.real(), w.imag(), 0.);
+    solver.factorise(cotangent_face_matrices(faces, flat));
+    const auto u     = solver.solve(values);
+    double     error = 0;
+    for (std::size_t v = 0; v < z.size(); ++v)
+      error = std::max({error,
+                        std::abs(u[v][0] - (2 * z[v].real() - z[v].imag() + 1)),
+                        std::abs(u[v][1] - z[v].imag())});
+    deallog << "CHOLMOD Dirichlet solve reproduces linear functions, "
+            << solver.n_free() << " free vertices, error < 1e-12: "
+            << (error < 1e-12 ? "yes" : "NO") << std::endl;
+  }
 } // namespace
 
 
@@ -213,4 +331,5 @@ main(int argc, char **argv)
   check_grown_state_stress_free<3>();
   check_rate_schedule();
   check_distance();
+  check_disk_map_algebra();
 }
