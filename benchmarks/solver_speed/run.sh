@@ -23,7 +23,7 @@ run_case() {
   dim=$1 np=$2 ref=$3 solver=$4 base=$5
   prm="$work/case.prm"
   sed -e "s/set Global refinements *= *[0-9]*/set Global refinements = $ref/" \
-      -e "/^  set Type = cg$/d" -e "/^  set Interval = /d" "$base" > "$prm"
+      -e "/^  set Type = \(cg\|direct\|auto\)$/d" -e "/^  set Interval = /d" "$base" > "$prm"
   cat >> "$prm" <<PRM
 subsection Linear solver
   set Type = $solver
@@ -42,7 +42,8 @@ PRM
   for r in $(seq "$repeat"); do
     rm -rf "$work/out"
     start=$(date +%s.%N)
-    mpirun -np "$np" --oversubscribe "$build/sulcus" --output-dir "$work/out" "$prm" > "$work/log" 2>&1
+    mpirun -np "$np" --oversubscribe "$build/sulcus" --output-dir "$work/out" "$prm" > "$work/log" 2>&1 ||
+      { echo "run failed ($dim D, refinement $ref, $solver):"; tail -n 5 "$work/log"; exit 1; }
     end=$(date +%s.%N)
     times="$times $(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')"
   done
