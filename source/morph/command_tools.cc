@@ -4,17 +4,12 @@
 #include <sys/resource.h>
 
 #include <iostream>
+#include <random>
 
 namespace sulcus
 {
   namespace command_tools
   {
-    double
-    seconds_since(const Clock::time_point start)
-    {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-
     const std::set<std::string> surface_flags
       = {"--json", "--repair", "--keep-orientation", "--timings"};
     const std::set<std::string> surface_options = {"--method",
@@ -32,25 +27,40 @@ namespace sulcus
       return base;
     }
 
-    std::unique_ptr<TriangleMesh>
-    load_mesh(const CommandLine             &cl,
-              const std::string             &file,
-              std::map<std::string, double> &seconds)
+    TriangleMesh::Options
+    mesh_options(const CommandLine &cl)
     {
       TriangleMesh::Options options;
       options.orient_outwards     = !cl.has("--keep-orientation");
       options.repair_non_manifold = cl.has("--repair");
       options.min_component_fraction
         = cl.number("--min-component", options.min_component_fraction, 0, 1);
-      auto       start   = Clock::now();
-      const auto surface = read_surface(file);
-      seconds["read"]    = seconds_since(start);
-      start              = Clock::now();
+      return options;
+    }
+
+    std::unique_ptr<TriangleMesh>
+    checked_mesh(const SurfaceMesh           &surface,
+                 const std::string           &file,
+                 const TriangleMesh::Options &options)
+    {
       auto mesh = std::make_unique<TriangleMesh>(surface, file, options);
-      seconds["topology"] = seconds_since(start);
       for (const auto &w : mesh->repair_report().warnings())
         std::cerr << "sulcus-morph: warning: " << file << ": " << w
                   << std::endl;
+      return mesh;
+    }
+
+    std::unique_ptr<TriangleMesh>
+    load_mesh(const CommandLine             &cl,
+              const std::string             &file,
+              std::map<std::string, double> &seconds)
+    {
+      auto       start    = Clock::now();
+      const auto surface  = read_surface(file);
+      seconds["read"]     = seconds_since(start);
+      start               = Clock::now();
+      auto mesh           = checked_mesh(surface, file, mesh_options(cl));
+      seconds["topology"] = seconds_since(start);
       return mesh;
     }
 
@@ -163,6 +173,28 @@ namespace sulcus
       rusage usage;
       getrusage(RUSAGE_SELF, &usage);
       j.add("seconds", t).add("max_rss_mb", usage.ru_maxrss / 1024.);
+    }
+
+    double
+    mean_edge_length(const std::vector<dealii::Point<3>>            &points,
+                     const std::vector<std::array<unsigned int, 3>> &triangles)
+    {
+      double sum = 0;
+      for (const auto &t : triangles)
+        sum += points[t[0]].distance(points[t[1]]);
+      return triangles.empty() ? 0. : sum / triangles.size();
+    }
+
+    void
+    add_normal_noise(std::vector<dealii::Point<3>>           &points,
+                     const std::vector<dealii::Tensor<1, 3>> &unit_normals,
+                     const double                             amplitude,
+                     const unsigned int                       seed)
+    {
+      std::mt19937                           random(seed);
+      std::uniform_real_distribution<double> uniform(-1, 1);
+      for (std::size_t v = 0; v < points.size(); ++v)
+        points[v] += amplitude * uniform(random) * unit_normals[v];
     }
 
     void

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <random>
 #include <sstream>
 
 namespace sulcus
@@ -159,18 +158,12 @@ namespace sulcus
           x[axis] = -x[axis];
         p.notes.push_back("mirrored along " + mirror);
       }
-      p.file_points = surface.vertices;
-      TriangleMesh::Options options;
-      options.orient_outwards     = !cl.has("--keep-orientation");
-      options.repair_non_manifold = cl.has("--repair");
-      options.min_component_fraction
-        = cl.number("--min-component", options.min_component_fraction, 0, 1);
-      options.keep_largest_only = true;
-      TriangleMesh loaded(surface, file, options);
-      for (const auto &w : loaded.repair_report().warnings())
-        std::cerr << "sulcus-morph: warning: " << file << ": " << w
-                  << std::endl;
-      p.seconds["read"] = seconds_since(start);
+      p.file_points                   = surface.vertices;
+      TriangleMesh::Options options   = mesh_options(cl);
+      options.keep_largest_only       = true;
+      const auto          loaded_mesh = checked_mesh(surface, file, options);
+      const TriangleMesh &loaded      = *loaded_mesh;
+      p.seconds["read"]               = seconds_since(start);
 
       start            = Clock::now();
       SurfaceMesh open = {loaded.vertices(), loaded.triangles()};
@@ -624,10 +617,8 @@ namespace sulcus
                            mesh_b,
                            shift_b);
       // Pins about every --pin-spacing mean edge lengths (default 3).
-      double edge = 0;
-      for (const auto &t : mesh_a.triangles())
-        edge += mesh_a.vertex(t[0]).distance(mesh_a.vertex(t[1]))
-                / mesh_a.n_faces();
+      const double edge
+        = mean_edge_length(mesh_a.vertices(), mesh_a.triangles());
       const auto targets
         = landmark_targets(mesh_a,
                            curves_a,
@@ -808,13 +799,13 @@ namespace sulcus
     const double noise = cl.number("--noise", 0, 0, 1);
     if (noise > 0)
     {
-      double edge = 0;
-      for (const auto &t : mesh->triangles())
-        edge += x[t[0]].distance(x[t[1]]) / mesh->n_faces();
-      std::mt19937 random(cl.integer("--seed", 1, 0, 1u << 30));
-      std::uniform_real_distribution<double> uniform(-1, 1);
+      std::vector<dealii::Tensor<1, 3>> normals;
       for (unsigned int v = 0; v < mesh->n_vertices(); ++v)
-        x[v] += noise * edge * uniform(random) * mesh->vertex_normal(v);
+        normals.push_back(mesh->vertex_normal(v));
+      add_normal_noise(x,
+                       normals,
+                       noise * mean_edge_length(x, mesh->triangles()),
+                       cl.integer("--seed", 1, 0, 1u << 30));
     }
     TriangleMesh::Options keep;
     keep.orient_outwards = false;

@@ -1,10 +1,10 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/nelder_mead.h>
+#include <sulcus/base/wall_clock.h>
 #include <sulcus/morph/disk_map.h>
 #include <sulcus/morph/disk_topology.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -12,14 +12,6 @@ namespace sulcus
 {
   namespace
   {
-    using Clock = std::chrono::steady_clock;
-
-    double
-    seconds_since(const Clock::time_point start)
-    {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-
     /** mu from the first fundamental form of a map from the plane. */
     Complex
     metric_beltrami(const double E, const double F, const double G)
@@ -36,6 +28,36 @@ namespace sulcus
       for (const auto &m : mu)
         sum += std::abs(m);
       return mu.empty() ? 0 : sum / mu.size();
+    }
+
+    double
+    mean_abs(const std::vector<double> &values)
+    {
+      double sum = 0;
+      for (const double v : values)
+        sum += std::abs(v);
+      return values.empty() ? 0 : sum / values.size();
+    }
+
+    /**
+     * log(share of @p plane / share of @p surface) per entry, the shares
+     * taken of each vector's own total; -1e3 where the plane area is 0.
+     */
+    std::vector<double>
+    log_share_ratios(const std::vector<double> &plane,
+                     const std::vector<double> &surface)
+    {
+      const double plane_total
+        = std::accumulate(plane.begin(), plane.end(), 0.),
+        surface_total = std::accumulate(surface.begin(), surface.end(), 0.);
+      std::vector<double> r(plane.size());
+      for (std::size_t k = 0; k < plane.size(); ++k)
+      {
+        const double ratio
+          = (plane[k] / plane_total) / (surface[k] / surface_total);
+        r[k] = ratio > 0 ? std::log(ratio) : -1e3;
+      }
+      return r;
     }
 
     /** The vertices of the single boundary loop, after the checks. */
@@ -357,19 +379,11 @@ namespace sulcus
            const std::vector<unsigned int> &also_fixed,
            double                          &solver_seconds)
   {
-    const auto &faces   = mesh.triangles();
-    const auto  flipped = [&]()
-    {
-      std::vector<unsigned int> f;
-      for (unsigned int i = 0; i < faces.size(); ++i)
-        if (!(signed_area2(z[faces[i][0]], z[faces[i][1]], z[faces[i][2]]) > 0))
-          f.push_back(i);
-      return f;
-    };
+    const auto  &faces = mesh.triangles();
     unsigned int moved = 0;
     for (unsigned int attempt = 1; attempt <= 8; ++attempt)
     {
-      const auto bad = flipped();
+      const auto bad = flipped_faces(faces, z);
       if (bad.empty())
         break;
       std::vector<char> free(mesh.n_vertices(), 0);
@@ -433,27 +447,54 @@ namespace sulcus
 
 
 
+  namespace
+  {
+    /**
+     * mu of the piecewise linear map from @p domain to @p target (points
+     * of any vector type), face by face: @p rule turns the two partial
+     * derivatives f_u, f_v of a triangle's linear map into mu. Triangles of
+     * zero area in the domain get 0.
+     */
+    template <typename Points, typename Rule>
+    std::vector<Complex>
+    face_beltrami(const Triangles &faces,
+                  const PlanarMap &domain,
+                  const Points    &target,
+                  const Rule      &rule)
+    {
+      std::vector<Complex> mu(faces.size());
+      for (std::size_t f = 0; f < faces.size(); ++f)
+      {
+        const auto  &t = faces[f];
+        const double det
+          = signed_area2(domain[t[0]], domain[t[1]], domain[t[2]]);
+        if (det == 0)
+          continue;
+        const Complex e1 = domain[t[1]] - domain[t[0]],
+                      e2 = domain[t[2]] - domain[t[0]];
+        const auto E1    = target[t[1]] - target[t[0]],
+                   E2    = target[t[2]] - target[t[0]];
+        mu[f]            = rule((E1 * e2.imag() - E2 * e1.imag()) / det,
+                     (E2 * e1.real() - E1 * e2.real()) / det);
+      }
+      return mu;
+    }
+  } // namespace
+
+
+
   std::vector<Complex>
   beltrami_coefficients(const Triangles                     &faces,
                         const PlanarMap                     &domain,
                         const std::vector<dealii::Point<3>> &target)
   {
-    std::vector<Complex> mu(faces.size());
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const auto   &t  = faces[f];
-      const Complex e1 = domain[t[1]] - domain[t[0]],
-                    e2 = domain[t[2]] - domain[t[0]];
-      const double det = e1.real() * e2.imag() - e1.imag() * e2.real();
-      if (det == 0)
-        continue;
-      const auto E1 = target[t[1]] - target[t[0]],
-                 E2 = target[t[2]] - target[t[0]];
-      const auto fu = (E1 * e2.imag() - E2 * e1.imag()) / det;
-      const auto fv = (E2 * e1.real() - E1 * e2.real()) / det;
-      mu[f]         = metric_beltrami(fu * fu, fu * fv, fv * fv);
-    }
-    return mu;
+    return face_beltrami(faces,
+                         domain,
+                         target,
+                         [](const dealii::Tensor<1, 3> &fu,
+                            const dealii::Tensor<1, 3> &fv) {
+                           return metric_beltrami(fu * fu, fu * fv, fv * fv);
+                         });
   }
 
 
@@ -463,24 +504,17 @@ namespace sulcus
                         const PlanarMap &domain,
                         const PlanarMap &target)
   {
-    std::vector<Complex> mu(faces.size());
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const auto   &t  = faces[f];
-      const Complex e1 = domain[t[1]] - domain[t[0]],
-                    e2 = domain[t[2]] - domain[t[0]];
-      const double det = e1.real() * e2.imag() - e1.imag() * e2.real();
-      if (det == 0)
-        continue;
-      const Complex E1    = target[t[1]] - target[t[0]],
-                    E2    = target[t[2]] - target[t[0]];
-      const Complex fu    = (E1 * e2.imag() - E2 * e1.imag()) / det;
-      const Complex fv    = (E2 * e1.real() - E1 * e2.real()) / det;
-      const Complex fz    = 0.5 * (fu - Complex(0, 1) * fv),
-                    fzbar = 0.5 * (fu + Complex(0, 1) * fv);
-      mu[f]               = std::abs(fz) > 0 ? fzbar / fz : Complex(1e300, 0);
-    }
-    return mu;
+    return face_beltrami(faces,
+                         domain,
+                         target,
+                         [](const Complex &fu, const Complex &fv)
+                         {
+                           const Complex fz = 0.5 * (fu - Complex(0, 1) * fv),
+                                         fzbar
+                                         = 0.5 * (fu + Complex(0, 1) * fv);
+                           return std::abs(fz) > 0 ? fzbar / fz
+                                                   : Complex(1e300, 0);
+                         });
   }
 
 
@@ -664,27 +698,38 @@ namespace sulcus
 
 
 
-  double
-  area_distortion(const TriangleMesh &mesh, const PlanarMap &z)
+  std::vector<double>
+  log_area_ratios(const TriangleMesh &mesh, const PlanarMap &z)
   {
     const auto         &faces = mesh.triangles();
     std::vector<double> plane(faces.size()), surface(faces.size());
-    double              plane_total = 0, surface_total = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       const auto &t = faces[f];
-      plane_total
-        += (plane[f] = std::abs(signed_area2(z[t[0]], z[t[1]], z[t[2]])));
-      surface_total += (surface[f] = mesh.face_area_normal(f).norm());
+      plane[f]      = std::abs(signed_area2(z[t[0]], z[t[1]], z[t[2]]));
+      surface[f]    = mesh.face_area_normal(f).norm();
     }
-    double sum = 0;
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const double ratio
-        = (plane[f] / plane_total) / (surface[f] / surface_total);
-      sum += ratio > 0 ? std::abs(std::log(ratio)) : 1e3;
-    }
-    return sum / faces.size();
+    return log_share_ratios(plane, surface);
+  }
+
+
+
+  double
+  area_distortion(const TriangleMesh &mesh, const PlanarMap &z)
+  {
+    return mean_abs(log_area_ratios(mesh, z));
+  }
+
+
+
+  std::vector<unsigned int>
+  flipped_faces(const Triangles &faces, const PlanarMap &z)
+  {
+    std::vector<unsigned int> flipped;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      if (!(signed_area2(z[faces[f][0]], z[faces[f][1]], z[faces[f][2]]) > 0))
+        flipped.push_back(f);
+    return flipped;
   }
 
 
@@ -692,20 +737,18 @@ namespace sulcus
   DiskDistortion
   measure_distortion(const TriangleMesh &mesh, const PlanarMap &z)
   {
-    DiskDistortion      d;
-    const auto         &faces = mesh.triangles();
-    const auto          mu = beltrami_coefficients(faces, z, mesh.vertices());
-    double              plane_total = 0, surface_total = 0;
-    std::vector<double> plane(faces.size()), surface(faces.size());
-    for (std::size_t f = 0; f < faces.size(); ++f)
+    DiskDistortion d;
+    const auto    &faces = mesh.triangles();
+    d.flips              = flipped_faces(faces, z).size();
+    d.log_area_ratio     = log_area_ratios(mesh, z);
+    d.area_distortion    = mean_abs(d.log_area_ratio);
+    for (const auto &m : beltrami_coefficients(faces, z, mesh.vertices()))
     {
-      const auto &t = faces[f];
-      plane[f]      = 0.5 * signed_area2(z[t[0]], z[t[1]], z[t[2]]);
-      surface[f]    = 0.5 * mesh.face_area_normal(f).norm();
-      if (!(plane[f] > 0))
-        ++d.flips;
-      plane_total += std::abs(plane[f]);
-      surface_total += surface[f];
+      d.abs_mu.push_back(std::abs(m));
+      d.max_abs_mu = std::max(d.max_abs_mu, d.abs_mu.back());
+    }
+    d.mean_abs_mu = mean_abs(d.abs_mu);
+    for (const auto &t : faces)
       for (unsigned int c = 0; c < 3; ++c)
       {
         const unsigned int a = t[c], b = t[(c + 1) % 3], e = t[(c + 2) % 3];
@@ -718,25 +761,12 @@ namespace sulcus
         d.angle_error_deg.push_back(std::abs(in_disk - on_surface) * 180
                                     / M_PI);
       }
-    }
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const double ratio
-        = (std::abs(plane[f]) / plane_total) / (surface[f] / surface_total);
-      d.log_area_ratio.push_back(ratio > 0 ? std::log(ratio) : -1e3);
-      d.area_distortion += std::abs(d.log_area_ratio.back());
-      d.abs_mu.push_back(std::abs(mu[f]));
-      d.mean_abs_mu += d.abs_mu.back();
-      d.max_abs_mu = std::max(d.max_abs_mu, d.abs_mu.back());
-    }
     for (const double a : d.angle_error_deg)
     {
       d.mean_abs_angle_deg += a;
       d.max_abs_angle_deg = std::max(d.max_abs_angle_deg, a);
     }
     d.mean_abs_angle_deg /= d.angle_error_deg.size();
-    d.area_distortion /= faces.size();
-    d.mean_abs_mu /= faces.size();
     return d;
   }
 
@@ -746,33 +776,27 @@ namespace sulcus
   optimal_area_mobius(const TriangleMesh &mesh, const PlanarMap &z)
   {
     const auto &faces = mesh.triangles();
-    // Surface area shares are fixed; only the disk areas move with a.
-    std::vector<double> surface(faces.size());
-    double              surface_total = 0;
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      surface_total += (surface[f] = 0.5 * mesh.face_area_normal(f).norm());
-    const auto objective
-      = [&](const std::vector<std::size_t> &subset, const Complex a)
+    // Surface areas are fixed; only the disk areas move with a.
+    const auto surface_of = [&](const std::vector<std::size_t> &subset)
     {
-      double              total = 0, sum = 0;
+      std::vector<double> areas;
+      for (const std::size_t f : subset)
+        areas.push_back(mesh.face_area_normal(f).norm());
+      return areas;
+    };
+    const auto objective = [&](const std::vector<std::size_t> &subset,
+                               const std::vector<double>      &surface,
+                               const Complex                   a)
+    {
       std::vector<double> plane(subset.size());
-      double              sub_surface = 0;
       for (std::size_t k = 0; k < subset.size(); ++k)
       {
         const auto &t = faces[subset[k]];
         plane[k]      = std::abs(signed_area2(disk_automorphism(z[t[0]], a),
                                          disk_automorphism(z[t[1]], a),
                                          disk_automorphism(z[t[2]], a)));
-        total += plane[k];
-        sub_surface += surface[subset[k]];
       }
-      for (std::size_t k = 0; k < subset.size(); ++k)
-      {
-        const double ratio
-          = (plane[k] / total) / (surface[subset[k]] / sub_surface);
-        sum += ratio > 0 ? std::abs(std::log(ratio)) : 1e3;
-      }
-      return sum / subset.size();
+      return mean_abs(log_share_ratios(plane, surface));
     };
     const auto centre = [](const std::array<double, 2> &w)
     { return Complex(w[0], w[1]) / std::sqrt(1 + w[0] * w[0] + w[1] * w[1]); };
@@ -782,9 +806,11 @@ namespace sulcus
     const std::size_t stride = std::max<std::size_t>(1, faces.size() / 5000);
     for (std::size_t f = 0; f < faces.size(); f += stride)
       sample.push_back(f);
+    const std::vector<double> sample_surface = surface_of(sample),
+                              all_surface    = surface_of(all);
 
     std::array<double, 2> best{{0, 0}};
-    double                best_value = objective(sample, 0.);
+    double                best_value = objective(sample, sample_surface, 0.);
     for (int start = -1; start < 6; ++start)
     {
       // w = 0.577 (1, 0) etc. put the first a at radius 0.5.
@@ -794,13 +820,14 @@ namespace sulcus
             : std::array<double, 2>{{0.577 * std::cos(start * M_PI / 3),
                                      0.577 * std::sin(start * M_PI / 3)}};
       double     value = 0;
-      const auto w     = nelder_mead<2>([&](const std::array<double, 2> &x)
-                                    { return objective(sample, centre(x)); },
-                                    w0,
-                                    0.2,
-                                    200,
-                                    1e-7,
-                                    value);
+      const auto w     = nelder_mead<2>(
+        [&](const std::array<double, 2> &x)
+        { return objective(sample, sample_surface, centre(x)); },
+        w0,
+        0.2,
+        200,
+        1e-7,
+        value);
       if (value < best_value)
         best_value = value, best = w;
     }
@@ -808,14 +835,16 @@ namespace sulcus
     {
       double value = 0;
       best         = nelder_mead<2>([&](const std::array<double, 2> &x)
-                            { return objective(all, centre(x)); },
+                            { return objective(all, all_surface, centre(x)); },
                             best,
                             0.02,
                             40,
                             1e-7,
                             value);
     }
-    return objective(all, centre(best)) < objective(all, 0.) ? centre(best)
-                                                             : Complex(0);
+    return objective(all, all_surface, centre(best))
+               < objective(all, all_surface, 0.)
+             ? centre(best)
+             : Complex(0);
   }
 } // namespace sulcus

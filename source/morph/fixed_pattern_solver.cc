@@ -1,9 +1,9 @@
+#include <sulcus/base/wall_clock.h>
 #include <sulcus/morph/fixed_pattern_solver.h>
 
 #include <cholmod.h>
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -11,14 +11,6 @@ namespace sulcus
 {
   namespace
   {
-    using Clock = std::chrono::steady_clock;
-
-    double
-    seconds_since(const Clock::time_point start)
-    {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-
     /** The local vertex pairs of the six stored entries of a FaceMatrix. */
     constexpr unsigned int entry_pair[6][2]
       = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};

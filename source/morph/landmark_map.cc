@@ -1,5 +1,6 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/nelder_mead.h>
+#include <sulcus/base/wall_clock.h>
 #include <sulcus/morph/disk_topology.h>
 #include <sulcus/morph/landmark_map.h>
 
@@ -7,7 +8,6 @@
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -312,7 +312,7 @@ namespace sulcus
                      const RegistrationOptions         &options,
                      PlanarMap                         &aligned_domain)
   {
-    const auto   start = std::chrono::steady_clock::now();
+    const auto   start = Clock::now();
     Registration r;
     r.landmark_error_initial = mean_distance(z, targets);
 
@@ -325,7 +325,8 @@ namespace sulcus
     r.landmark_error_aligned = mean_distance(domain, targets);
 
     // Quasi-conformal iterations with the landmarks and the boundary fixed.
-    std::vector<unsigned int>          fixed = ordered_boundary_loops(mesh)[0];
+    const auto                         loop  = ordered_boundary_loops(mesh)[0];
+    std::vector<unsigned int>          fixed = loop;
     std::vector<std::array<double, 2>> values;
     for (const unsigned int v : fixed)
       values.push_back({{domain[v].real(), domain[v].imag()}});
@@ -335,7 +336,6 @@ namespace sulcus
       values.push_back({{t.target.real(), t.target.imag()}});
     }
     FixedPatternSolver   solver(mesh.triangles(), mesh.n_vertices(), fixed);
-    const auto           loop = ordered_boundary_loops(mesh)[0];
     std::vector<Complex> mu
       = beltrami_coefficients(mesh.triangles(),
                               domain,
@@ -356,13 +356,7 @@ namespace sulcus
     };
     r.z                    = solve();
     const auto count_flips = [&](const PlanarMap &f)
-    {
-      unsigned int n = 0;
-      for (const auto &t : mesh.triangles())
-        if (!(signed_area2(f[t[0]], f[t[1]], f[t[2]]) > 0))
-          ++n;
-      return n;
-    };
+    { return flipped_faces(mesh.triangles(), f).size(); };
     for (r.iterations = 1; r.iterations <= options.max_iterations;
          ++r.iterations)
     {
@@ -402,9 +396,7 @@ namespace sulcus
       r.mean_abs_mu += std::abs(m) / mesh.n_faces();
       r.max_abs_mu = std::max(r.max_abs_mu, std::abs(m));
     }
-    r.seconds
-      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+    r.seconds = seconds_since(start);
     return r;
   }
 } // namespace sulcus

@@ -15,13 +15,11 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iostream>
 #include <map>
-#include <random>
 #include <sstream>
 
 namespace sulcus
@@ -424,17 +422,15 @@ namespace sulcus
       const double noise = cl.number("--noise", 0, 0, 1);
       if (noise > 0)
       {
-        double edge = 0;
-        for (const auto &t : sampled.triangles)
-          edge += sampled.vertices[t[0]].distance(sampled.vertices[t[1]]);
-        edge /= sampled.triangles.size();
-        std::mt19937                           random(7);
-        std::uniform_real_distribution<double> uniform(-1, 1);
-        for (auto &p : sampled.vertices)
-        {
-          const auto g = surface.gradient(p);
-          p += noise * edge * uniform(random) * g / g.norm();
-        }
+        std::vector<dealii::Tensor<1, 3>> normals;
+        for (const auto &p : sampled.vertices)
+          normals.push_back(surface.gradient(p) / surface.gradient(p).norm());
+        add_normal_noise(sampled.vertices,
+                         normals,
+                         noise
+                           * mean_edge_length(sampled.vertices,
+                                              sampled.triangles),
+                         7);
       }
       // Outwards, or inwards on request (to test orientation handling).
       const TriangleMesh outwards(sampled, surface.name());

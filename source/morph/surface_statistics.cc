@@ -1,9 +1,9 @@
 #include <sulcus/base/input_error.h>
+#include <sulcus/base/wall_clock.h>
 #include <sulcus/geometry/convex_hull.h>
 #include <sulcus/morph/surface_statistics.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -217,19 +217,15 @@ namespace sulcus
     GlobalMeasures g;
     g.area           = mesh.area();
     g.volume         = mesh.closed() ? mesh.volume() : 0.;
-    auto       start = std::chrono::steady_clock::now();
+    auto       start = Clock::now();
     const auto hull  = convex_hull_triangles(mesh.vertices());
-    g.hull_seconds
-      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-    start       = std::chrono::steady_clock::now();
-    g.hull_area = area_of_triangles(hull);
+    g.hull_seconds   = seconds_since(start);
+    start            = Clock::now();
+    g.hull_area      = area_of_triangles(hull);
     // A degenerate (collinear) surface has no hull area; it is its own hull.
     g.gyrification_index = (g.hull_area > 0) ? g.area / g.hull_area : 1.;
     g.sulcal_depth       = distance_to_hull(hull, mesh.vertices());
-    g.depth_seconds
-      = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+    g.depth_seconds      = seconds_since(start);
     return g;
   }
 } // namespace sulcus

@@ -3,11 +3,11 @@
 
 #include <sulcus/base/command_line.h>
 #include <sulcus/base/json_writer.h>
+#include <sulcus/base/wall_clock.h>
 #include <sulcus/morph/curvature.h>
 #include <sulcus/morph/surface_statistics.h>
 #include <sulcus/morph/triangle_mesh.h>
 
-#include <chrono>
 #include <map>
 #include <memory>
 #include <set>
@@ -23,11 +23,6 @@ namespace sulcus
    */
   namespace command_tools
   {
-    using Clock = std::chrono::steady_clock;
-
-    double
-    seconds_since(Clock::time_point start);
-
     /** Options every subcommand that reads a surface understands. */
     extern const std::set<std::string> surface_flags;
     extern const std::set<std::string> surface_options;
@@ -46,6 +41,16 @@ namespace sulcus
         weights;
       std::map<std::string, double> seconds;
     };
+
+    /** The repair options of @p cl (--keep-orientation, --repair, ...). */
+    TriangleMesh::Options
+    mesh_options(const CommandLine &cl);
+
+    /** A TriangleMesh of @p surface; what was repaired is warned on stderr. */
+    std::unique_ptr<TriangleMesh>
+    checked_mesh(const SurfaceMesh           &surface,
+                 const std::string           &file,
+                 const TriangleMesh::Options &options);
 
     /** Reads @p file with the repair options of @p cl; warns on stderr. */
     std::unique_ptr<TriangleMesh>
@@ -76,6 +81,25 @@ namespace sulcus
     add_timings(const CommandLine                   &cl,
                 const std::map<std::string, double> &seconds,
                 JsonObject                          &j);
+
+    /**
+     * Mean length of the first edge of each triangle: the length scale of
+     * --noise and --pin-spacing.
+     */
+    double
+    mean_edge_length(const std::vector<dealii::Point<3>>            &points,
+                     const std::vector<std::array<unsigned int, 3>> &triangles);
+
+    /**
+     * Moves every point along its unit normal by @p amplitude times a
+     * number drawn uniformly from [-1, 1], in point order from a Mersenne
+     * twister seeded with @p seed (reproducible rough test surfaces).
+     */
+    void
+    add_normal_noise(std::vector<dealii::Point<3>>           &points,
+                     const std::vector<dealii::Tensor<1, 3>> &unit_normals,
+                     double                                   amplitude,
+                     unsigned int                             seed);
 
     /** Prints the JSON or, for people, one "key: value" line per entry. */
     void

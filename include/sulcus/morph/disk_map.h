@@ -172,9 +172,20 @@ namespace sulcus
   DiskDistortion
   measure_distortion(const TriangleMesh &mesh, const PlanarMap &z);
 
-  /** Mean |log area ratio| of the map @p z of @p mesh (see above). */
+  /**
+   * log(disk area share / surface area share) per face of the map @p z of
+   * @p mesh (-1e3 for a face of zero area in the disk).
+   */
+  std::vector<double>
+  log_area_ratios(const TriangleMesh &mesh, const PlanarMap &z);
+
+  /** Mean |log area ratio| of the map @p z of @p mesh. */
   double
   area_distortion(const TriangleMesh &mesh, const PlanarMap &z);
+
+  /** The faces whose signed area in @p z is not positive. */
+  std::vector<unsigned int>
+  flipped_faces(const Triangles &faces, const PlanarMap &z);
 
   /**
    * The centre a of the disk automorphism that minimises the mean |log area
