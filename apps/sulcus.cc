@@ -97,6 +97,11 @@ namespace
     GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
     if (cl.validate)
     {
+      if (parameters.scene.type == SceneParameters::Type::mesh)
+        for (const auto &line :
+             check_mesh_file(parameters.scene.import, MPI_COMM_WORLD))
+          if (root)
+            std::cout << "mesh import: " << line << std::endl;
       if (root)
         std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
       return;

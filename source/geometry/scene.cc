@@ -10,6 +10,7 @@
 #include <sulcus/geometry/ellipsoid_manifold.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
+#include <sulcus/geometry/surface_projection_manifold.h>
 
 #include <cmath>
 #include <limits>
@@ -22,7 +23,9 @@ namespace sulcus
     prm.enter_subsection("Scene");
     prm.declare_entry("Type",
                       "ellipsoid",
-                      Patterns::Selection("ellipsoid|layer|box"),
+                      Patterns::Selection("ellipsoid|layer|box|mesh"),
+                      "'mesh': a brain read from 'Mesh file' (3D; see "
+                      "subsection Mesh import). "
                       "'ellipsoid': a free ellipse (2D, plane strain) or "
                       "ellipsoid (3D); a disk or ball if the semi-axes are "
                       "equal. 'layer': a growing film on a substrate block, "
@@ -30,6 +33,17 @@ namespace sulcus
                       "cube, for the method of manufactured solutions only "
                       "(its whole boundary takes the manufactured "
                       "displacement).");
+    prm.declare_entry("Mesh file",
+                      "",
+                      Patterns::Anything(),
+                      "For Type = mesh: a closed brain surface (.off, .ply, "
+                      ".stl, .obj, .vtk, .vtu) that is filled with graded "
+                      "hexahedra, or a tetrahedral volume mesh (.msh Gmsh "
+                      "ASCII, .mesh Medit or Netgen neutral, .neu, .vtk "
+                      "with tetrahedra) that is split into hexahedra. "
+                      "$NAME and ${NAME} are replaced by environment "
+                      "variables, e.g. ${SULCUS_DATA_DIR}/yin2025/"
+                      "Human_wk23_whole.off.");
     prm.declare_entry("Semi-axes",
                       "1, 1",
                       Patterns::List(Patterns::Double(0.), 2, 3),
@@ -52,6 +66,7 @@ namespace sulcus
                       "film expand without compression, so they are not "
                       "offered.");
     prm.leave_subsection();
+    MeshImportParameters::declare_parameters(prm);
 
     prm.enter_subsection("Mesh refinement");
     prm.declare_entry("Global refinements",
@@ -80,9 +95,11 @@ namespace sulcus
   {
     prm.enter_subsection("Scene");
     const std::string name = prm.get("Type");
-    type                   = name == "layer" ? Type::layer
-                             : name == "box" ? Type::box
-                                             : Type::ellipsoid;
+    type                   = name == "layer"  ? Type::layer
+                             : name == "box"  ? Type::box
+                             : name == "mesh" ? Type::mesh
+                                              : Type::ellipsoid;
+    const std::string mesh_file = prm.get("Mesh file");
     semi_axes              = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Semi-axes")));
     layer_width = prm.get_double("Layer width");
@@ -91,6 +108,17 @@ namespace sulcus
                                                            : Lateral::periodic;
     prm.leave_subsection();
 
+    if (type == Type::mesh)
+    {
+      if (dim != 3)
+        throw InputError("Scene/Type",
+                         "an imported brain is three-dimensional: set "
+                         "Dimension = 3");
+      if (mesh_file.empty())
+        throw InputError("Scene/Mesh file",
+                         "Type = mesh needs a Mesh file");
+      import.parse_parameters(prm, mesh_file);
+    }
     if (type == Type::ellipsoid && semi_axes.size() != dim)
       throw InputError("Scene/Semi-axes",
                        std::to_string(semi_axes.size())
@@ -136,6 +164,11 @@ namespace sulcus
       // All of the boundary is the outer surface and carries the
       // manufactured displacement.
       GridGenerator::hyper_cube(tria, 0., 1.);
+      return;
+    }
+    if (prm.type == SceneParameters::Type::mesh)
+    {
+      create_imported_mesh(tria);
       return;
     }
     if (prm.type == SceneParameters::Type::ellipsoid)
@@ -208,6 +241,71 @@ namespace sulcus
                                             pairs);
         tria.add_periodicity(pairs);
       }
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  Scene<dim>::create_imported_mesh(
+    parallel::distributed::Triangulation<dim> &tria) const
+  {
+    if constexpr (dim == 3)
+    {
+      const ImportedMesh mesh = import_mesh(prm.import, tria.get_communicator());
+      report                  = mesh.report;
+      has_symmetry            = mesh.has_symmetry;
+      symmetry_axis           = mesh.symmetry_axis;
+      symmetry_position       = mesh.symmetry_position;
+      tria.create_triangulation(mesh.vertices, mesh.cells, SubCellData());
+
+      Point<dim> lo = mesh.vertices.front(), hi = lo;
+      for (const auto &p : mesh.vertices)
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo[d] = std::min(lo[d], p[d]);
+          hi[d] = std::max(hi[d], p[d]);
+        }
+      imported_centre      = Point<dim>((lo + hi) / 2.);
+      imported_half_extent = (hi - lo) / 2.;
+
+      // The outer surface follows the input surface; the cut face of a half
+      // brain and its edges stay flat (set last, so that the edges shared
+      // with the outer surface are flat too and stay in the plane).
+      const double tolerance = 1e-9 * imported_half_extent.norm();
+      const auto   on_plane  = [&](const auto &face)
+      {
+        if (!has_symmetry)
+          return false;
+        for (const unsigned int v : face->vertex_indices())
+          if (std::abs(face->vertex(v)[symmetry_axis] - symmetry_position)
+              > tolerance)
+            return false;
+        return true;
+      };
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && !on_plane(cell->face(f)))
+          {
+            cell->face(f)->set_boundary_id(BoundaryId::outer);
+            cell->face(f)->set_all_manifold_ids(0);
+          }
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && on_plane(cell->face(f)))
+          {
+            cell->face(f)->set_boundary_id(BoundaryId::symmetry);
+            cell->face(f)->set_all_manifold_ids(numbers::flat_manifold_id);
+          }
+      auto surface = std::make_shared<SurfaceDistance<3>>();
+      surface->reinit(mesh.surface);
+      tria.set_manifold(0, SurfaceProjectionManifold(surface));
+    }
+    else
+    {
+      (void)tria;
+      Assert(false, ExcInternalError());
     }
   }
 
@@ -334,6 +432,64 @@ namespace sulcus
     if (prm.type == SceneParameters::Type::box)
       return; // Dirichlet data come from the manufactured solution.
 
+    if (prm.type == SceneParameters::Type::mesh)
+    {
+      // A free body: the same statically determinate point constraints as
+      // the ellipsoid, at the mesh vertices nearest to the centre and to
+      // points half a semi-extent away along x and y. A half brain slides
+      // on its cut face instead (the normal component is zero there), which
+      // leaves the two in-plane translations and the rotation about the
+      // normal, removed at the vertices nearest to the face's centre and
+      // to a point beside it.
+      const double   tol = 1e-10 * length_scale();
+      const unsigned a   = symmetry_axis;
+      const unsigned b = (a + 1) % dim, c = (a + 2) % dim;
+      Point<dim>     origin = imported_centre;
+      if (has_symmetry)
+      {
+        origin[a] = symmetry_position;
+        const FEValuesExtractors::Scalar normal(a);
+        VectorTools::interpolate_boundary_values(
+          dof_handler,
+          BoundaryId::symmetry,
+          Functions::ZeroFunction<dim>(dim),
+          constraints,
+          dof_handler.get_fe().component_mask(normal));
+        Point<dim> beside = origin;
+        beside[b] += 0.5 * imported_half_extent[b];
+        fix_vertex(dof_handler,
+                   nearest_vertex(dof_handler, origin),
+                   {b, c},
+                   tol,
+                   constraints);
+        fix_vertex(dof_handler,
+                   nearest_vertex(dof_handler, beside),
+                   {c},
+                   tol,
+                   constraints);
+        return;
+      }
+      Point<dim> along_x = origin, along_y = origin;
+      along_x[0] += 0.5 * imported_half_extent[0];
+      along_y[1] += 0.5 * imported_half_extent[1];
+      fix_vertex(dof_handler,
+                 nearest_vertex(dof_handler, origin),
+                 {0, 1, dim - 1},
+                 tol,
+                 constraints);
+      fix_vertex(dof_handler,
+                 nearest_vertex(dof_handler, along_x),
+                 {1, dim - 1},
+                 tol,
+                 constraints);
+      fix_vertex(dof_handler,
+                 nearest_vertex(dof_handler, along_y),
+                 {dim - 1},
+                 tol,
+                 constraints);
+      return;
+    }
+
     if (prm.lateral == SceneParameters::Lateral::periodic)
       for (unsigned int d = 0; d + 1 < dim; ++d)
         DoFTools::make_periodicity_constraints(dof_handler,
@@ -372,7 +528,34 @@ namespace sulcus
       return *std::max_element(prm.semi_axes.begin(), prm.semi_axes.end());
     if (prm.type == SceneParameters::Type::box)
       return 1.;
+    if (prm.type == SceneParameters::Type::mesh)
+    {
+      double largest = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+        largest = std::max(largest, imported_half_extent[d]);
+      return largest;
+    }
     return prm.layer_depth;
+  }
+
+
+
+  template <int dim>
+  bool
+  Scene<dim>::symmetry_plane(unsigned int &axis, double &position) const
+  {
+    axis     = symmetry_axis;
+    position = symmetry_position;
+    return has_symmetry;
+  }
+
+
+
+  template <int dim>
+  const std::vector<std::string> &
+  Scene<dim>::mesh_report() const
+  {
+    return report;
   }
 
 

@@ -144,15 +144,28 @@ namespace sulcus
     }
 
     const unsigned int per_simplex = dim * dim;
-    faces.resize(all.size() / per_simplex);
+    std::vector<std::array<Point<dim>, dim>> simplices(all.size()
+                                                       / per_simplex);
+    for (unsigned int i = 0; i < simplices.size(); ++i)
+      for (unsigned int v = 0; v < dim; ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+          simplices[i][v][d] = all[i * per_simplex + v * dim + d];
+    reinit(simplices);
+  }
+
+
+
+  template <int dim>
+  void
+  SurfaceDistance<dim>::reinit(
+    const std::vector<std::array<Point<dim>, dim>> &simplices)
+  {
+    faces = simplices;
     outward_normals.resize(faces.size());
     std::vector<Value> boxes;
     boxes.reserve(faces.size());
     for (unsigned int i = 0; i < faces.size(); ++i)
     {
-      for (unsigned int v = 0; v < dim; ++v)
-        for (unsigned int d = 0; d < dim; ++d)
-          faces[i][v][d] = all[i * per_simplex + v * dim + d];
       outward_normals[i] = simplex_normal(faces[i]);
       Point<dim> lo = faces[i][0], hi = faces[i][0];
       for (unsigned int v = 1; v < dim; ++v)
@@ -214,6 +227,17 @@ namespace sulcus
         *direction = outward_normals[best_i];
     }
     return best;
+  }
+
+
+
+  template <int dim>
+  Point<dim>
+  SurfaceDistance<dim>::closest_point(const Point<dim> &p) const
+  {
+    Tensor<1, dim> direction;
+    const double   d = distance(p, &direction);
+    return p + d * direction;
   }
 
 

@@ -1,10 +1,12 @@
 // read_surface(): read the file and hand it to the reader of the format its
-// extension names. The readers are in surface_readers/.
+// extension names. The readers are in mesh_readers/.
 
 #include <sulcus/geometry/surface_mesh.h>
+#include <sulcus/geometry/tet_mesh.h>
 
-#include "surface_readers/reader_tools.h"
+#include "mesh_readers/reader_tools.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -91,6 +93,67 @@ namespace sulcus
                      : "unknown surface format '" + ext + "'")
           + " (known: .off .ply .stl .obj .vtk .vtu)");
 
+    const std::string text = read_whole_file(filename);
+    if (text.empty())
+      fail(filename, 0, "the file is empty");
+    try
+    {
+      return reader(filename, text);
+    }
+    catch (const Truncated &t)
+    {
+      fail(filename, t.line, "unexpected end of file");
+    }
+  }
+
+
+
+  bool
+  is_tet_mesh_file(const std::string &filename)
+  {
+    const std::string ext = extension(filename);
+    if (ext == ".msh" || ext == ".mesh" || ext == ".neu")
+      return true;
+    if (ext != ".vtk")
+      return false;
+    try
+    {
+      surface_readers::MeshBuilder out(filename);
+      surface_readers::CellArrays  cells;
+      std::vector<long long>       types;
+      bool                         unstructured = false;
+      surface_readers::read_vtk_grid(
+        filename, read_whole_file(filename), out, cells, types, unstructured);
+      return unstructured
+             && std::find(types.begin(), types.end(), 10) != types.end();
+    }
+    catch (...)
+    {
+      return false; // read_surface() will say what is wrong
+    }
+  }
+
+
+
+  TetMesh
+  read_tet_mesh(const std::string &filename)
+  {
+    using Reader = TetMesh (*)(const std::string &, const std::string &);
+    static const std::pair<const char *, Reader> readers[]
+      = {{".msh", &surface_readers::read_msh},
+         {".mesh", &surface_readers::read_medit_or_netgen},
+         {".neu", &surface_readers::read_medit_or_netgen},
+         {".vtk", &surface_readers::read_vtk_tets}};
+    const std::string ext    = extension(filename);
+    Reader            reader = nullptr;
+    for (const auto &r : readers)
+      if (ext == r.first)
+        reader = r.second;
+    if (reader == nullptr)
+      fail(filename,
+           0,
+           "unknown volume mesh format '" + ext
+             + "' (known: .msh .mesh .neu .vtk)");
     const std::string text = read_whole_file(filename);
     if (text.empty())
       fail(filename, 0, "the file is empty");

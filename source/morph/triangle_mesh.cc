@@ -214,7 +214,7 @@ namespace sulcus
               + std::to_string(live.size())
               + " faces, so the surface is not a manifold there ("
               + std::to_string(n_bad)
-              + " such edges); use --repair to drop the extra faces");
+              + " such edges); " + options.repair_hint);
         ++report.non_manifold_edges;
         std::vector<std::pair<double, unsigned int>> by_area;
         for (const unsigned int f : live)

@@ -1,12 +1,9 @@
 #include <deal.II/base/mpi.h>
 
 #include <sulcus/geometry/convex_hull.h>
+#include <sulcus/geometry/triangle_intersections.h>
 #include <sulcus/output/deformed_surface.h>
 #include <sulcus/output/surface_writer.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
-#include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,8 +15,6 @@ namespace sulcus
 {
   namespace
   {
-    using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
     /** Twice the signed area of the triangle (a, b, c). */
     double
     orient(const Point<2> &a, const Point<2> &b, const Point<2> &c)
@@ -213,6 +208,24 @@ namespace sulcus
 
 
   template <int dim>
+  double
+  DeformedSurface<dim>::mirrored_convex_hull_measure(
+    const unsigned int axis,
+    const double       position) const
+  {
+    std::vector<Point<dim>> both = points;
+    for (const auto &p : points)
+    {
+      Point<dim> q = p;
+      q[axis]      = 2. * position - p[axis];
+      both.push_back(q);
+    }
+    return hull_measure(both);
+  }
+
+
+
+  template <int dim>
   unsigned int
   DeformedSurface<dim>::count_self_intersections() const
   {
@@ -246,41 +259,14 @@ namespace sulcus
     }
     else
     {
-      using Box = CGAL::Box_intersection_d::Box_with_handle_d<
-        double,
-        3,
-        std::size_t,
-        CGAL::Box_intersection_d::ID_EXPLICIT>;
+      std::vector<Point<3>> points_3d;
+      for (const auto &p : points)
+        points_3d.emplace_back(p[0], p[1], p[dim - 1]);
       std::vector<std::array<unsigned int, 3>> tris;
       for (const auto &f : faces)
         for (const auto &t : split(f))
           tris.push_back(t);
-      std::vector<Kernel::Triangle_3> tri3;
-      std::vector<Box>                boxes;
-      for (std::size_t i = 0; i < tris.size(); ++i)
-      {
-        const auto P = [&](unsigned int v)
-        {
-          const auto &p = points[tris[i][v]];
-          return Kernel::Point_3(p[0], p[dim - 2], p[dim - 1]);
-        };
-        tri3.emplace_back(P(0), P(1), P(2));
-        boxes.emplace_back(tri3.back().bbox(), i);
-      }
-      CGAL::box_self_intersection_d(boxes.begin(),
-                                    boxes.end(),
-                                    [&](const Box &a, const Box &b)
-                                    {
-                                      const auto &s = tris[a.handle()],
-                                                 &r = tris[b.handle()];
-                                      for (const auto i : s)
-                                        for (const auto j : r)
-                                          if (i == j)
-                                            return;
-                                      if (CGAL::do_intersect(tri3[a.handle()],
-                                                             tri3[b.handle()]))
-                                        ++count;
-                                    });
+      count = intersecting_triangle_pairs(points_3d, tris).size();
     }
     return count;
   }

@@ -9,6 +9,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/input_error.h>
+#include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/output/deformed_surface.h>
 #include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/solver/growth_problem.h>
@@ -119,8 +120,31 @@ namespace sulcus
   {
     TimerOutput::Scope scope(timer, "mesh");
     scene.create_coarse_mesh(triangulation);
+    for (const auto &line : scene.mesh_report())
+      pcout << "mesh import: " << line << std::endl;
     scene.refine_initial_mesh(triangulation, prm.profile);
     distance.reinit(triangulation, scene.outer_surface_ids());
+
+    const MeshQuality quality
+      = compute_mesh_quality(triangulation, scene.outer_surface_ids());
+    std::ostringstream text;
+    text.precision(4);
+    quality.print(text, prm.profile.thickness(0.));
+    pcout << text.str();
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      std::ofstream(output_dir + "/mesh_quality.txt") << text.str();
+    if (!(quality.min_scaled_jacobian > 0.))
+    {
+      std::ostringstream where;
+      where << quality.worst_cell_centre;
+      throw InputError(prm.scene.type == SceneParameters::Type::mesh
+                         ? prm.scene.import.file
+                         : std::string("Scene"),
+                       0,
+                       "the mesh has an inverted cell (scaled Jacobian "
+                         + std::to_string(quality.min_scaled_jacobian)
+                         + ") at " + where.str());
+    }
   }
 
 
@@ -560,8 +584,14 @@ namespace sulcus
       // An open surface (the top of a layer block) is traversed twice by
       // the boundary of its convex hull, so its flat state has GI = 1
       // only with the factor 2.
-      gi = (scene.has_closed_surface() ? 1. : 2.) * measure
-           / surface.convex_hull_measure();
+      unsigned int axis;
+      double       position;
+      if (scene.symmetry_plane(axis, position))
+        // A half brain: the whole brain's surface over its hull.
+        gi = 2. * measure / surface.mirrored_convex_hull_measure(axis, position);
+      else
+        gi = (scene.has_closed_surface() ? 1. : 2.) * measure
+             / surface.convex_hull_measure();
       contacts = surface.count_self_intersections();
     }
     measure  = Utilities::MPI::broadcast(comm, measure, 0);

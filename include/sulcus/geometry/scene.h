@@ -6,7 +6,10 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <sulcus/geometry/mesh_import.h>
 #include <sulcus/physics/cortical_profile.h>
+
+#include <memory>
 
 #include <set>
 #include <string>
@@ -25,6 +28,8 @@ namespace sulcus
     constexpr types::boundary_id bottom = 1;
     /** Lateral sides of a block: x-, x+, y-, y+ are 2, 3, 4, 5. */
     constexpr types::boundary_id side_first = 2;
+    /** The cut face of a half brain: a symmetry (sliding) plane. */
+    constexpr types::boundary_id symmetry = 6;
   } // namespace BoundaryId
 
   /**
@@ -37,7 +42,8 @@ namespace sulcus
     {
       ellipsoid,
       layer,
-      box
+      box,
+      mesh
     };
     enum class Lateral
     {
@@ -53,6 +59,7 @@ namespace sulcus
 
     Type                type = Type::ellipsoid;
     std::vector<double> semi_axes;
+    MeshImportParameters import;
     double              layer_width         = 1.;
     double              layer_depth         = 0.5;
     Lateral             lateral             = Lateral::periodic;
@@ -75,6 +82,13 @@ namespace sulcus
    *   outer surface, clamped at the bottom, with periodic or sliding
    *   (zero normal displacement) lateral sides. This is the verification
    *   case of a growing film on a substrate.
+   *
+   * - "mesh": a brain read from a file (3D only, see import_mesh()): a free
+   *   body held by 3-2-1 point constraints like the ellipsoid, or a half
+   *   brain whose cut face slides on the symmetry plane, the remaining
+   *   rigid motions (in-plane translations and the rotation about the
+   *   plane normal) removed by point constraints on that face. Boundary
+   *   points created by refinement are projected onto the input surface.
    *
    * A scene models only what it needs: the 2D scenes are plane-strain
    * cross-sections, not thin 3D slabs.
@@ -121,8 +135,31 @@ namespace sulcus
     const SceneParameters &
     parameters() const;
 
+    /**
+     * For a half brain: true, with the axis and position of its symmetry
+     * plane (statistics then mirror the surface to measure the whole brain).
+     */
+    bool
+    symmetry_plane(unsigned int &axis, double &position) const;
+
+    /** What the mesh import did (empty for built-in scenes). */
+    const std::vector<std::string> &
+    mesh_report() const;
+
   private:
+    void
+    create_imported_mesh(
+      parallel::distributed::Triangulation<dim> &tria) const;
+
     SceneParameters prm;
+    /** Filled by create_coarse_mesh() for an imported mesh. */
+    mutable std::vector<std::string> report;
+    mutable bool                     has_symmetry      = false;
+    mutable unsigned int             symmetry_axis     = 0;
+    mutable double                   symmetry_position = 0.;
+    mutable double                   imported_length   = 1.;
+    mutable Point<dim>               imported_centre;
+    mutable Tensor<1, dim>           imported_half_extent;
   };
 } // namespace sulcus
 

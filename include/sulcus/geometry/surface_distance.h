@@ -39,6 +39,17 @@ namespace sulcus
            const std::set<types::boundary_id> &ids);
 
     /**
+     * Use the given simplices (segments or triangles, oriented so that the
+     * right-hand normal points outwards) as the surface.
+     */
+    void
+    reinit(const std::vector<std::array<Point<dim>, dim>> &simplices);
+
+    /** The point of the surface closest to @p p. */
+    Point<dim>
+    closest_point(const Point<dim> &p) const;
+
+    /**
      * Distance from @p p to the surface. If @p direction is given, it
      * receives the unit vector from @p p towards the closest point, or the
      * outward face normal if @p p lies on the surface.

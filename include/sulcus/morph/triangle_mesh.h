@@ -70,6 +70,8 @@ namespace sulcus
        * nested shells such as the inner wall of a tube.
        */
       bool orient_outwards = true;
+      /** How the refusal of a non-manifold edge tells the user to repair. */
+      std::string repair_hint = "use --repair to drop the extra faces";
     };
 
     /**

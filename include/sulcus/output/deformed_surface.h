@@ -45,6 +45,14 @@ namespace sulcus
     convex_hull_measure() const;
 
     /**
+     * The same for the points together with their mirror images in the
+     * plane x_axis = position: the hull of a whole brain of which this is
+     * the outer surface of one half.
+     */
+    double
+    mirrored_convex_hull_measure(unsigned int axis, double position) const;
+
+    /**
      * Number of pairs of faces that touch or cross without sharing a
      * vertex: the outer surface has come into self-contact.
      */

@@ -108,6 +108,48 @@ namespace sulcus
 
 
 
+    TetMesh
+    MeshBuilder::finish_tetrahedra()
+    {
+      if (mesh.vertices.empty())
+        fail(file, 0, "no vertices");
+      if (polygons.size() == 0)
+        fail(file, 0, "no tetrahedra");
+      TetMesh result;
+      result.vertices = std::move(mesh.vertices);
+      result.tetrahedra.reserve(polygons.size());
+      for (std::size_t k = 0; k < polygons.size(); ++k)
+      {
+        const std::size_t begin = polygons.starts[k];
+        const std::size_t end   = k + 1 < polygons.size()
+                                    ? polygons.starts[k + 1]
+                                    : polygons.indices.size();
+        if (end - begin != 4)
+          fail(file,
+               polygons.lines[k],
+               polygon_name(k) + " has " + std::to_string(end - begin)
+                 + " vertices; a tetrahedron has 4");
+        std::array<unsigned int, 4> t;
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+          const long long v = polygons.indices[begin + i];
+          if (v < 0 || static_cast<std::size_t>(v) >= result.vertices.size())
+            fail(file,
+                 polygons.lines[k],
+                 polygon_name(k) + " refers to vertex "
+                   + std::to_string(v + index_base) + ", but the file has "
+                   + std::to_string(result.vertices.size())
+                   + " vertices (indices start at "
+                   + std::to_string(index_base) + ")");
+          t[i] = static_cast<unsigned int>(v);
+        }
+        result.tetrahedra.push_back(t);
+      }
+      return result;
+    }
+
+
+
     SurfaceMesh
     MeshBuilder::finish()
     {

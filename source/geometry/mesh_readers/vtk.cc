@@ -133,8 +133,13 @@ namespace sulcus
 
 
 
-    SurfaceMesh
-    read_vtk(const std::string &file, const std::string &text)
+    void
+    read_vtk_grid(const std::string      &file,
+                  const std::string      &text,
+                  MeshBuilder            &out,
+                  CellArrays             &cells,
+                  std::vector<long long> &types,
+                  bool                   &unstructured)
     {
       if (to_lower(text.substr(0, 14)) != "# vtk datafile")
         fail(file,
@@ -160,7 +165,7 @@ namespace sulcus
              dataset_key.line,
              "expected DATASET, found " + quoted(dataset_key));
       const Token dataset      = in.next_word();
-      const bool  unstructured = dataset.is("UNSTRUCTURED_GRID");
+      unstructured      = dataset.is("UNSTRUCTURED_GRID");
       if (!unstructured && !dataset.is("POLYDATA"))
         fail(file,
              dataset.line,
@@ -168,11 +173,8 @@ namespace sulcus
                + " is not supported (use POLYDATA or UNSTRUCTURED_GRID)");
       const char *const cells_key = unstructured ? "CELLS" : "POLYGONS";
 
-      MeshBuilder            out(file, unstructured ? "cell" : "polygon");
-      CellArrays             cells;
-      unsigned int           cells_line = 0;
-      std::vector<long long> types;
-      unsigned int           types_line = 0;
+      unsigned int cells_line = 0;
+      unsigned int types_line = 0;
       for (Token key = in.next(); !key.empty(); key = in.next())
       {
         if (key.is("POINTS"))
@@ -223,8 +225,43 @@ namespace sulcus
                  + " entries, but CELLS has " + std::to_string(cells.n_cells())
                  + " cells");
       }
+    }
+
+
+
+    SurfaceMesh
+    read_vtk(const std::string &file, const std::string &text)
+    {
+      MeshBuilder            out(file, "cell");
+      CellArrays             cells;
+      std::vector<long long> types;
+      bool                   unstructured = false;
+      read_vtk_grid(file, text, out, cells, types, unstructured);
+      if (!unstructured)
+        out.face_name = "polygon";
       add_cells(out, cells, unstructured ? &types : nullptr);
       return out.finish();
+    }
+
+
+
+    TetMesh
+    read_vtk_tets(const std::string &file, const std::string &text)
+    {
+      MeshBuilder            out(file, "tetrahedron");
+      CellArrays             cells;
+      std::vector<long long> types;
+      bool                   unstructured = false;
+      read_vtk_grid(file, text, out, cells, types, unstructured);
+      constexpr long long vtk_tetra = 10;
+      for (std::size_t k = 0; k < cells.n_cells(); ++k)
+        if (unstructured && types[k] == vtk_tetra)
+        {
+          out.polygons.start(k, cells.lines.empty() ? 0 : cells.lines[k]);
+          for (long long i = cells.offsets[k]; i < cells.offsets[k + 1]; ++i)
+            out.polygons.push(cells.connectivity[i]);
+        }
+      return out.finish_tetrahedra();
     }
   } // namespace surface_readers
 } // namespace sulcus

@@ -1,4 +1,4 @@
-// Internal to the surface readers, not part of the library's interface
+// Internal to the mesh readers, not part of the library's interface
 // (hence here and not under include/): what the readers of the formats share
 // -- the error helpers, the line-aware tokenizer of the ASCII formats,
 // endian-aware binary scalars, collecting polygons and checking and fan
@@ -9,6 +9,7 @@
 #define sulcus_geometry_surface_readers_reader_tools_h
 
 #include <sulcus/geometry/surface_mesh.h>
+#include <sulcus/geometry/tet_mesh.h>
 
 #include <algorithm>
 #include <cctype>
@@ -651,6 +652,13 @@ namespace sulcus
       SurfaceMesh
       finish();
 
+      /**
+       * The same for a volume mesh whose polygons are tetrahedra: each must
+       * have four vertices that exist.
+       */
+      TetMesh
+      finish_tetrahedra();
+
       const std::string &file;
       const char        *face_name;
       Polygons           polygons;
@@ -730,6 +738,30 @@ namespace sulcus
 
     SurfaceMesh
     read_vtu(const std::string &file, const std::string &text);
+
+    /**
+     * The points, cells and cell types of a legacy ASCII VTK file, checked
+     * for consistency; read_vtk() keeps the surface cells, read_vtk_tets()
+     * the tetrahedra (type 10).
+     */
+    void
+    read_vtk_grid(const std::string      &file,
+                  const std::string      &text,
+                  MeshBuilder            &out,
+                  CellArrays             &cells,
+                  std::vector<long long> &types,
+                  bool                   &unstructured);
+
+    /* The volume mesh formats (volume_readers.cc). */
+    TetMesh
+    read_msh(const std::string &file, const std::string &text);
+
+    /** Medit (MeshVersionFormatted) or Netgen neutral, told by content. */
+    TetMesh
+    read_medit_or_netgen(const std::string &file, const std::string &text);
+
+    TetMesh
+    read_vtk_tets(const std::string &file, const std::string &text);
   } // namespace surface_readers
 } // namespace sulcus
 

@@ -1,0 +1,63 @@
+#ifndef sulcus_geometry_surface_checks_h
+#define sulcus_geometry_surface_checks_h
+
+#include <deal.II/base/point.h>
+
+#include <sulcus/geometry/surface_mesh.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  /** What check_closed_surface() may repair, and how it tells the user. */
+  struct SurfaceCheckOptions
+  {
+    bool        repair_non_manifold    = false;
+    bool        keep_largest           = false;
+    double      min_component_fraction = 0.05;
+    /** Appended to a refusal of non-manifold edges. */
+    std::string repair_hint;
+    /** Appended to a refusal of several large components. */
+    std::string keep_hint;
+  };
+
+  /**
+   * A closed, manifold, outward-oriented, self-intersection free surface of
+   * one component: what a volume mesher can fill.
+   */
+  struct ClosedSurface
+  {
+    std::vector<dealii::Point<3>>            vertices;
+    std::vector<std::array<unsigned int, 3>> triangles;
+    int                                      genus = 0;
+    /** What was found and changed, one line each. */
+    std::vector<std::string> report;
+  };
+
+  /**
+   * Merge vertices with exactly equal coordinates (files that store a
+   * vertex per face corner), renumbering the triangles. Returns the number
+   * of vertices merged away.
+   */
+  unsigned int
+  weld_coincident_vertices(SurfaceMesh &surface);
+
+  /**
+   * Check and repair @p surface read from @p file for volume meshing:
+   * coincident vertices merged, degenerate and duplicate faces dropped,
+   * non-manifold edges refused or repaired, floating fragments dropped,
+   * several large components refused (or the largest kept), consistent
+   * outward orientation, closedness, genus, and self-intersections (pairs
+   * of triangles that cross, refused with the first pair). Refusals are
+   * InputErrors naming the file and the faces or vertices (numbers of the
+   * file, 0-based as in the file's own lists).
+   */
+  ClosedSurface
+  check_closed_surface(const SurfaceMesh         &surface,
+                       const std::string         &file,
+                       const SurfaceCheckOptions &options);
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,94 @@
+#ifndef sulcus_geometry_tet_mesh_h
+#define sulcus_geometry_tet_mesh_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/grid/tria_description.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  /**
+   * A tetrahedral volume mesh: vertex positions and tetrahedra as four
+   * vertex indices (0-based), positively oriented after orient_tetrahedra().
+   * This is what the volume mesher produces and what the volume mesh
+   * readers return; split_into_hexahedra() turns it into a coarse mesh that
+   * p4est can refine with hanging nodes.
+   */
+  struct TetMesh
+  {
+    std::vector<Point<3>>                    vertices;
+    std::vector<std::array<unsigned int, 4>> tetrahedra;
+  };
+
+  /**
+   * Read a tetrahedral volume mesh: Gmsh .msh (ASCII 2.2 or 4.1), Medit
+   * .mesh, Netgen neutral (.mesh or .neu, told from Medit by content), or
+   * legacy ASCII VTK UNSTRUCTURED_GRID (.vtk, its tetrahedra). Elements other
+   * than tetrahedra are skipped. Defects are InputErrors with the file and
+   * line, as for read_surface(); orientation is not checked here (see
+   * orient_tetrahedra()).
+   */
+  TetMesh
+  read_tet_mesh(const std::string &filename);
+
+  /**
+   * Whether @p filename is a volume mesh for read_tet_mesh(): by extension
+   * (.msh, .mesh, .neu), or a .vtk file with tetrahedra.
+   */
+  bool
+  is_tet_mesh_file(const std::string &filename);
+
+  /** Six times the signed volume of tetrahedron @p t of @p mesh. */
+  double
+  signed_volume_6(const TetMesh &mesh, const std::array<unsigned int, 4> &t);
+
+  /** Total volume of the mesh (after orientation: positive). */
+  double
+  volume(const TetMesh &mesh);
+
+  /**
+   * Give every tetrahedron positive volume. Files use either orientation
+   * convention, so a mesh whose tetrahedra are all negative is flipped as a
+   * whole (and the return value says so); a mesh with both signs is
+   * tangled and refused, as is a tetrahedron of (relatively) zero volume or
+   * one naming a vertex that does not exist: an InputError naming @p source
+   * and the tetrahedron (1-based, as a user counts them in the file).
+   * Returns true if the tetrahedra were flipped.
+   */
+  bool
+  orient_tetrahedra(TetMesh &mesh, const std::string &source);
+
+  /**
+   * Remove the tetrahedra that make the mesh a non-manifold: at every vertex
+   * and every edge, the tetrahedra around it must be connected through
+   * faces that contain it; where they form several groups (two parts of a
+   * thin region touching only along an edge or at a vertex), all but the
+   * largest group are removed, repeated until none is left, and unused
+   * vertices dropped. p4est's 2:1 balance aborts on such pinched
+   * connections, and they are not physical (a fold of tissue touching
+   * itself). Returns the number of tetrahedra removed.
+   */
+  unsigned int
+  remove_pinched_tetrahedra(TetMesh &mesh);
+
+  /**
+   * Split each tetrahedron into four hexahedra through its edge midpoints,
+   * face centroids and centroid, one hexahedron per corner. Shared edges
+   * and faces get one midpoint, so the hexahedra are conforming. The cells
+   * are in deal.II's lexicographic vertex order with positive Jacobian for
+   * positively oriented tetrahedra; material and manifold ids are left at
+   * their defaults. The split keeps the volume exactly (the hexahedra's
+   * faces are planar quadrilaterals).
+   */
+  void
+  split_into_hexahedra(const TetMesh          &mesh,
+                       std::vector<Point<3>>  &vertices,
+                       std::vector<CellData<3>> &cells);
+} // namespace sulcus
+
+#endif
