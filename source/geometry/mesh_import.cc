@@ -234,45 +234,10 @@ namespace sulcus
     double
     project_boundary_vertices(ImportedMesh &mesh)
     {
-      static constexpr unsigned int faces[6][4] = {{0, 2, 4, 6},
-                                                   {1, 3, 5, 7},
-                                                   {0, 1, 4, 5},
-                                                   {2, 3, 6, 7},
-                                                   {0, 1, 2, 3},
-                                                   {4, 5, 6, 7}};
-      std::map<std::array<unsigned int, 4>, unsigned int> count;
-      for (const auto &c : mesh.cells)
-        for (const auto &f : faces)
-        {
-          std::array<unsigned int, 4> key;
-          for (unsigned int i = 0; i < 4; ++i)
-            key[i] = c.vertices[f[i]];
-          std::sort(key.begin(), key.end());
-          ++count[key];
-        }
-      std::vector<char> on_boundary(mesh.vertices.size(), 0);
-      for (const auto &[key, n] : count)
-        if (n == 1)
-          for (const unsigned int v : key)
-            on_boundary[v] = 1;
-
-      std::vector<std::vector<unsigned int>> vertex_cells(
-        mesh.vertices.size());
-      for (unsigned int c = 0; c < mesh.cells.size(); ++c)
-        for (const unsigned int v : mesh.cells[c].vertices)
-          vertex_cells[v].push_back(c);
+      const auto on_boundary = boundary_vertices(mesh.cells, mesh.vertices.size());
+      const auto around = cells_at_vertices(mesh.cells, mesh.vertices.size());
       const auto worst_corner = [&](const unsigned int v)
-      {
-        double worst = 1.;
-        for (const unsigned int c : vertex_cells[v])
-        {
-          std::array<Point<3>, 8> corners;
-          for (unsigned int k = 0; k < 8; ++k)
-            corners[k] = mesh.vertices[mesh.cells[c].vertices[k]];
-          worst = std::min(worst, scaled_jacobian<3>(corners));
-        }
-        return worst;
-      };
+      { return worst_scaled_jacobian(around[v], mesh.cells, mesh.vertices); };
 
       // A move is kept only if the cells around the vertex stay as good as
       // a quarter of what they were (and valid): where the closest point is
@@ -527,6 +492,9 @@ namespace sulcus
     report.push_back("boundary edge midpoints and face centres moved onto the "
                      "input surface, by at most "
                      + format(moved, 3));
+    const double worst = smooth_hexahedra(result.vertices, result.cells, 10);
+    report.push_back("interior vertices smoothed: smallest scaled Jacobian "
+                     + format(worst, 3));
     return result;
   }
 

@@ -10,9 +10,10 @@
 #include <sulcus/geometry/ellipsoid_manifold.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
-#include <sulcus/geometry/surface_projection_manifold.h>
+#include <sulcus/geometry/surface_snap.h>
 
 #include <cmath>
+#include <sstream>
 #include <limits>
 
 namespace sulcus
@@ -270,9 +271,8 @@ namespace sulcus
       imported_centre      = Point<dim>((lo + hi) / 2.);
       imported_half_extent = (hi - lo) / 2.;
 
-      // The outer surface follows the input surface; the cut face of a half
-      // brain and its edges stay flat (set last, so that the edges shared
-      // with the outer surface are flat too and stay in the plane).
+      // The outer surface is snapped onto the input surface after every
+      // refinement (see SurfaceSnap); the cut face of a half brain is flat.
       const double tolerance = 1e-9 * imported_half_extent.norm();
       const auto   on_plane  = [&](const auto &face)
       {
@@ -286,21 +286,16 @@ namespace sulcus
       };
       for (const auto &cell : tria.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && !on_plane(cell->face(f)))
-          {
-            cell->face(f)->set_boundary_id(BoundaryId::outer);
-            cell->face(f)->set_all_manifold_ids(0);
-          }
-      for (const auto &cell : tria.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && on_plane(cell->face(f)))
-          {
-            cell->face(f)->set_boundary_id(BoundaryId::symmetry);
-            cell->face(f)->set_all_manifold_ids(numbers::flat_manifold_id);
-          }
+          if (cell->face(f)->at_boundary())
+            cell->face(f)->set_boundary_id(on_plane(cell->face(f))
+                                             ? BoundaryId::symmetry
+                                             : BoundaryId::outer);
       auto surface = std::make_shared<SurfaceDistance<3>>();
       surface->reinit(mesh.surface);
-      tria.set_manifold(0, SurfaceProjectionManifold(surface));
+      snapper = std::make_shared<SurfaceSnap>(surface,
+                                              has_symmetry,
+                                              symmetry_axis,
+                                              symmetry_position);
     }
     else
     {
@@ -317,7 +312,11 @@ namespace sulcus
     parallel::distributed::Triangulation<dim> &tria,
     const CorticalProfile                     &profile) const
   {
-    tria.refine_global(prm.global_refinements);
+    for (unsigned int r = 0; r < prm.global_refinements; ++r)
+    {
+      tria.refine_global(1);
+      fit_to_surface(tria);
+    }
     const double depth = prm.cortex_depth_factor * profile.thickness(0.);
     for (unsigned int r = 0; r < prm.cortex_refinements; ++r)
     {
@@ -328,7 +327,29 @@ namespace sulcus
             && distance.distance(cell->center()) < depth + cell->diameter())
           cell->set_refine_flag();
       tria.execute_coarsening_and_refinement();
+      fit_to_surface(tria);
     }
+  }
+
+
+
+  template <int dim>
+  void
+  Scene<dim>::fit_to_surface(
+    parallel::distributed::Triangulation<dim> &tria) const
+  {
+    if constexpr (dim == 3)
+      if (snapper)
+      {
+        const SnapStatistics s = snapper->snap(tria, BoundaryId::outer);
+        std::ostringstream   line;
+        line << "refined boundary: " << s.moved
+             << " vertices moved onto the input surface, " << s.held
+             << " held back to keep their cells valid (at most "
+             << s.largest_held_distance << " off the surface)";
+        report.push_back(line.str());
+      }
+    (void)tria;
   }
 
 

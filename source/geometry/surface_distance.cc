@@ -183,18 +183,20 @@ namespace sulcus
 
 
   template <int dim>
-  double
-  SurfaceDistance<dim>::distance(const Point<dim> &p,
-                                 Tensor<1, dim>   *direction) const
+  template <typename Predicate>
+  std::size_t
+  SurfaceDistance<dim>::nearest(const Point<dim> &p,
+                                const Predicate  &accept,
+                                Point<dim>       &closest,
+                                double           &best) const
   {
     const BoostPoint q = to_boost(p);
 
     // Ask the tree for the k nearest boxes; the nearest face is among them
     // once the k-th box is farther than the best exact distance found.
     // (A single query for all boxes would sort the whole tree per point.)
-    double             best   = std::numeric_limits<double>::max();
-    unsigned int       best_i = 0;
-    Point<dim>         best_point;
+    best               = std::numeric_limits<double>::max();
+    std::size_t best_i = faces.size();
     std::vector<Value> candidates;
     for (std::size_t k = 8;; k *= 4)
     {
@@ -204,29 +206,75 @@ namespace sulcus
       double farthest_box = 0.;
       for (const auto &c : candidates)
       {
-        farthest_box       = std::max(farthest_box, bg::distance(q, c.first));
+        farthest_box = std::max(farthest_box, bg::distance(q, c.first));
+        if (!accept(c.second))
+          continue;
         const Point<dim> x = closest_on_simplex(p, faces[c.second]);
         const double     d = p.distance(x);
         if (d < best)
         {
-          best       = d;
-          best_i     = c.second;
-          best_point = x;
+          best    = d;
+          best_i  = c.second;
+          closest = x;
         }
       }
       if (candidates.size() < k || best <= farthest_box)
         break;
     }
+    return best_i;
+  }
+
+
+
+  template <int dim>
+  double
+  SurfaceDistance<dim>::distance(const Point<dim> &p,
+                                 Tensor<1, dim>   *direction) const
+  {
+    Point<dim>        closest;
+    double            best = 0.;
+    const std::size_t i = nearest(p, [](std::size_t) { return true; }, closest, best);
     if (direction != nullptr)
     {
       const double scale
-        = faces.empty() ? 1. : faces[best_i][0].distance(faces[best_i][1]);
+        = faces.empty() ? 1. : faces[i][0].distance(faces[i][1]);
       if (best > 1e-12 * scale)
-        *direction = (best_point - p) / best;
+        *direction = (closest - p) / best;
       else
-        *direction = outward_normals[best_i];
+        *direction = outward_normals[i];
     }
     return best;
+  }
+
+
+
+  template <int dim>
+  Point<dim>
+  SurfaceDistance<dim>::closest_point(const Point<dim>     &p,
+                                      const Tensor<1, dim> &facing) const
+  {
+    Point<dim> closest;
+    double     best = 0.;
+    if (nearest(
+          p,
+          [&](std::size_t i) { return outward_normals[i] * facing > 0.; },
+          closest,
+          best)
+        == faces.size())
+      return closest_point(p);
+    return closest;
+  }
+
+
+
+  template <int dim>
+  Tensor<1, dim>
+  SurfaceDistance<dim>::normal_near(const Point<dim> &p) const
+  {
+    Point<dim> closest;
+    double     best = 0.;
+    return outward_normals[nearest(
+      p, [](std::size_t) { return true; }, closest, best)];
   }
 
 

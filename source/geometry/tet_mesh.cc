@@ -1,5 +1,6 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/disjoint_sets.h>
+#include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/geometry/tet_mesh.h>
 
 #include <algorithm>
@@ -265,5 +266,104 @@ namespace sulcus
         cells.push_back(cell);
       }
     }
+  }
+
+
+
+  std::vector<char>
+  boundary_vertices(const std::vector<CellData<3>> &cells,
+                    const unsigned int              n_vertices)
+  {
+    std::map<std::array<unsigned int, 4>, unsigned int> count;
+    for (const auto &c : cells)
+      for (const unsigned int f : GeometryInfo<3>::face_indices())
+      {
+        std::array<unsigned int, 4> key;
+        for (unsigned int i = 0; i < 4; ++i)
+          key[i] = c.vertices[GeometryInfo<3>::face_to_cell_vertices(f, i)];
+        std::sort(key.begin(), key.end());
+        ++count[key];
+      }
+    std::vector<char> on_boundary(n_vertices, 0);
+    for (const auto &[key, n] : count)
+      if (n == 1)
+        for (const unsigned int v : key)
+          on_boundary[v] = 1;
+    return on_boundary;
+  }
+
+
+
+  std::vector<std::vector<unsigned int>>
+  cells_at_vertices(const std::vector<CellData<3>> &cells,
+                    const unsigned int              n_vertices)
+  {
+    std::vector<std::vector<unsigned int>> around(n_vertices);
+    for (unsigned int c = 0; c < cells.size(); ++c)
+      for (const unsigned int v : cells[c].vertices)
+        around[v].push_back(c);
+    return around;
+  }
+
+
+
+  double
+  worst_scaled_jacobian(const std::vector<unsigned int> &around,
+                        const std::vector<CellData<3>>  &cells,
+                        const std::vector<Point<3>>     &vertices)
+  {
+    double worst = 1.;
+    for (const unsigned int c : around)
+    {
+      std::array<Point<3>, 8> corners;
+      for (unsigned int k = 0; k < 8; ++k)
+        corners[k] = vertices[cells[c].vertices[k]];
+      worst = std::min(worst, scaled_jacobian<3>(corners));
+    }
+    return worst;
+  }
+
+
+
+  double
+  smooth_hexahedra(std::vector<Point<3>>          &vertices,
+                   const std::vector<CellData<3>> &cells,
+                   const unsigned int              passes)
+  {
+    const auto fixed  = boundary_vertices(cells, vertices.size());
+    const auto around = cells_at_vertices(cells, vertices.size());
+    std::vector<std::vector<unsigned int>> neighbours(vertices.size());
+    for (const auto &c : cells)
+      for (unsigned int l = 0; l < GeometryInfo<3>::lines_per_cell; ++l)
+      {
+        const unsigned int a = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 0)];
+        const unsigned int b = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 1)];
+        neighbours[a].push_back(b);
+        neighbours[b].push_back(a);
+      }
+    for (auto &n : neighbours)
+    {
+      std::sort(n.begin(), n.end());
+      n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
+
+    for (unsigned int pass = 0; pass < passes; ++pass)
+      for (unsigned int v = 0; v < vertices.size(); ++v)
+        if (!fixed[v] && !neighbours[v].empty())
+        {
+          Point<3> mean;
+          for (const unsigned int w : neighbours[v])
+            mean += vertices[w] / double(neighbours[v].size());
+          const double   before = worst_scaled_jacobian(around[v], cells, vertices);
+          const Point<3> old    = vertices[v];
+          vertices[v]           = mean;
+          if (worst_scaled_jacobian(around[v], cells, vertices) <= before)
+            vertices[v] = old;
+        }
+
+    double worst = 1.;
+    for (unsigned int v = 0; v < vertices.size(); ++v)
+      worst = std::min(worst, worst_scaled_jacobian(around[v], cells, vertices));
+    return worst;
   }
 } // namespace sulcus

@@ -120,9 +120,9 @@ namespace sulcus
   {
     TimerOutput::Scope scope(timer, "mesh");
     scene.create_coarse_mesh(triangulation);
+    scene.refine_initial_mesh(triangulation, prm.profile);
     for (const auto &line : scene.mesh_report())
       pcout << "mesh import: " << line << std::endl;
-    scene.refine_initial_mesh(triangulation, prm.profile);
     distance.reinit(triangulation, scene.outer_surface_ids());
 
     const MeshQuality quality

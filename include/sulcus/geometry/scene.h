@@ -11,6 +11,11 @@
 
 #include <memory>
 
+namespace sulcus
+{
+  class SurfaceSnap;
+}
+
 #include <set>
 #include <string>
 #include <vector>
@@ -88,7 +93,7 @@ namespace sulcus
    *   brain whose cut face slides on the symmetry plane, the remaining
    *   rigid motions (in-plane translations and the rotation about the
    *   plane normal) removed by point constraints on that face. Boundary
-   *   points created by refinement are projected onto the input surface.
+   *   vertices created by refinement are moved onto the input surface.
    *
    * A scene models only what it needs: the 2D scenes are plane-strain
    * cross-sections, not thin 3D slabs.
@@ -110,6 +115,15 @@ namespace sulcus
     void
     refine_initial_mesh(parallel::distributed::Triangulation<dim> &tria,
                         const CorticalProfile &profile) const;
+
+    /**
+     * For an imported brain: move the outer boundary vertices onto the
+     * input surface where that keeps the cells valid (after refinement; see
+     * SurfaceSnap). Nothing for the built-in scenes, whose manifolds place
+     * new points exactly.
+     */
+    void
+    fit_to_surface(parallel::distributed::Triangulation<dim> &tria) const;
 
     /** Boundary ids that form the outer (growing) surface. */
     std::set<types::boundary_id>
@@ -160,6 +174,7 @@ namespace sulcus
     mutable double                   imported_length   = 1.;
     mutable Point<dim>               imported_centre;
     mutable Tensor<1, dim>           imported_half_extent;
+    mutable std::shared_ptr<const SurfaceSnap> snapper;
   };
 } // namespace sulcus
 

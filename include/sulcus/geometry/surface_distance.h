@@ -57,6 +57,19 @@ namespace sulcus
     double
     distance(const Point<dim> &p, Tensor<1, dim> *direction = nullptr) const;
 
+    /**
+     * The closest point of the surface to @p p among the simplices whose
+     * outward normal has a positive component along @p facing (the nearest
+     * of all if there is none). On a thin sheet of tissue, both sides are
+     * close; the facing condition keeps a point on the side it came from.
+     */
+    Point<dim>
+    closest_point(const Point<dim> &p, const Tensor<1, dim> &facing) const;
+
+    /** The outward normal of the simplex closest to @p p. */
+    Tensor<1, dim>
+    normal_near(const Point<dim> &p) const;
+
     /** Number of simplices (segments or triangles) of the surface. */
     std::size_t
     n_simplices() const;
@@ -73,6 +86,17 @@ namespace sulcus
 
     static BoostPoint
     to_boost(const Point<dim> &p);
+
+    /**
+     * The nearest simplex to @p p among those @p accept()s; returns its
+     * index (or the size of faces() if none) and sets @p closest.
+     */
+    template <typename Predicate>
+    std::size_t
+    nearest(const Point<dim> &p,
+            const Predicate  &accept,
+            Point<dim>       &closest,
+            double           &dist) const;
 
     std::vector<std::array<Point<dim>, dim>> faces;
     std::vector<Tensor<1, dim>>              outward_normals;

@@ -89,6 +89,38 @@ namespace sulcus
   split_into_hexahedra(const TetMesh          &mesh,
                        std::vector<Point<3>>  &vertices,
                        std::vector<CellData<3>> &cells);
+
+  /** Which of the @p n_vertices lie on a face of only one of the hexahedra. */
+  std::vector<char>
+  boundary_vertices(const std::vector<CellData<3>> &cells,
+                    unsigned int                    n_vertices);
+
+  /** The hexahedra around each vertex. */
+  std::vector<std::vector<unsigned int>>
+  cells_at_vertices(const std::vector<CellData<3>> &cells,
+                    unsigned int                    n_vertices);
+
+  /**
+   * The smallest scaled Jacobian (see MeshQuality) of the hexahedra
+   * @p around, which index @p cells.
+   */
+  double
+  worst_scaled_jacobian(const std::vector<unsigned int> &around,
+                        const std::vector<CellData<3>>  &cells,
+                        const std::vector<Point<3>>     &vertices);
+
+  /**
+   * Smooth the interior vertices of a hexahedral mesh: each moves to the
+   * mean of its edge neighbours if that raises the smallest scaled Jacobian
+   * of the cells around it (Gauss-Seidel, @p passes sweeps). The split of
+   * tetrahedra leaves flat hexahedra under the surface wherever a
+   * tetrahedron was flat; projecting refined boundary points onto a curved
+   * surface would invert them. Returns the smallest scaled Jacobian after.
+   */
+  double
+  smooth_hexahedra(std::vector<Point<3>>          &vertices,
+                   const std::vector<CellData<3>> &cells,
+                   unsigned int                    passes);
 } // namespace sulcus
 
 #endif
