@@ -1,7 +1,8 @@
 /**
  * sulcus: grow a two-layer brain through the folding instability.
  *
- *   sulcus [--print-parameters] [--validate] [--output-dir DIR] FILE.prm
+ *   sulcus [--print-parameters] [--validate] [--mesh-only] [--output-dir DIR]
+ *          FILE.prm
  *
  * Exit codes: 0 done, 2 bad input (one line "sulcus: error: FILE:LINE: ..."),
  * 3 numerical failure after writing the last good state, 1 internal error.
@@ -29,6 +30,7 @@ namespace
   {
     bool        print_parameters = false;
     bool        validate         = false;
+    bool        mesh_only        = false;
     std::string output_dir;
     std::string file;
   };
@@ -44,6 +46,8 @@ namespace
         cl.print_parameters = true;
       else if (a == "--validate")
         cl.validate = true;
+      else if (a == "--mesh-only")
+        cl.mesh_only = true;
       else if (a == "--output-dir")
       {
         if (i + 1 >= argc)
@@ -57,7 +61,7 @@ namespace
         throw InputError("<command line>",
                          0,
                          "usage: sulcus [--print-parameters] [--validate] "
-                         "[--output-dir DIR] FILE.prm");
+                         "[--mesh-only] [--output-dir DIR] FILE.prm");
       }
       else if (!a.empty() && a[0] == '-')
         throw InputError("<command line>", 0, "unknown option '" + a + "'");
@@ -73,8 +77,8 @@ namespace
       throw InputError("<command line>",
                        0,
                        "no parameter file given; usage: sulcus "
-                       "[--print-parameters] [--validate] [--output-dir DIR] "
-                       "FILE.prm");
+                       "[--print-parameters] [--validate] [--mesh-only] "
+                       "[--output-dir DIR] FILE.prm");
     return cl;
   }
 
@@ -114,7 +118,10 @@ namespace
       screen.open_file(output_dir + "/log.txt");
     }
     MPI_Barrier(MPI_COMM_WORLD);
-    failure = problem.run();
+    if (cl.mesh_only)
+      problem.write_mesh();
+    else
+      failure = problem.run();
   }
 
 

@@ -18,6 +18,7 @@ deal_ii_pickup_tests()
 # sulcus-morph cases (tests/morph) and the cases on the real brain surfaces
 # (tests/data, only when SULCUS_DATA_DIR exists).
 add_subdirectory(morph)
+add_subdirectory(mesh)
 if(EXISTS "${SULCUS_DATA_DIR}/yin2025")
   add_subdirectory(data)
 else()

@@ -9,6 +9,8 @@
 #   np = N      run under mpirun with N ranks (default: no mpirun)
 #   columns = a,b,c   the statistics.csv columns to compare (default: all
 #               but wall_time_s)
+#   screen = REGEX   also keep the screen lines that match REGEX (grep -E)
+#   options = ...    more command-line options (e.g. --mesh-only)
 #   refinements = 2 3 4   run the case once per value of "Global
 #               refinements" and write, for each, the last row of the
 #               columns and the observed orders log2(e_coarse / e_fine) of
@@ -18,11 +20,16 @@
 # digits and |x| < 1e-10 written as 0, so that it is deterministic.
 exe="$1"
 prm="$2"
+# Mesh files of a case are named through these (see tests/mesh).
+export SULCUS_TEST_DIR="$(dirname "$prm")"
+[ -n "$3" ] && export SULCUS_DATA_DIR="$3"
 key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
 expect=$(key exit); expect=${expect:-0}
 np=$(key np)
 columns=$(key columns)
 refinements=$(key refinements)
+screen=$(key screen)
+options=$(key options)
 
 rm -rf results output
 
@@ -65,10 +72,10 @@ fi
 
 if [ -n "$np" ]; then
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    mpirun -np "$np" --oversubscribe "$exe" --output-dir results "$prm" \
+    mpirun -np "$np" --oversubscribe "$exe" $options --output-dir results "$prm" \
     > screen.log 2>&1
 else
-  "$exe" --output-dir results "$prm" > screen.log 2>&1
+  "$exe" $options --output-dir results "$prm" > screen.log 2>&1
 fi
 code=$?
 
@@ -76,6 +83,9 @@ dir=$(dirname "$prm")/
 {
   echo "exit code $code"
   grep '^sulcus: error:' screen.log | sed "s|$dir||g"
+  if [ -n "$screen" ]; then
+    grep -E "$screen" screen.log | grep -v 'timing' | sed "s|$dir||g"
+  fi
   if [ -f results/statistics.csv ]; then
     awk -F, -v want="$columns" '
       NR == 1 {

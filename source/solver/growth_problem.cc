@@ -799,6 +799,23 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  GrowthProblem<dim>::write_mesh()
+  {
+    start = std::chrono::steady_clock::now();
+    make_mesh();
+    setup_system();
+    compute_growth_points();
+    pcout << "sulcus: mesh of " << triangulation.n_global_active_cells()
+          << " cells, " << dof_handler.n_dofs() << " dofs, built in "
+          << std::setprecision(3) << wall_time() << " s" << std::endl;
+    set_time(0.);
+    write_output(0., true);
+  }
+
+
+
+  template <int dim>
   std::string
   GrowthProblem<dim>::run()
   {

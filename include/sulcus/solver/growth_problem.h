@@ -63,6 +63,14 @@ namespace sulcus
     std::string
     run();
 
+    /**
+     * Build the mesh (import, initial refinement, quality report) and write
+     * it with the initial fields and outer surface, without growing: for
+     * checking a mesh before an expensive run (sulcus --mesh-only).
+     */
+    void
+    write_mesh();
+
   private:
     /** Sums and extremes of one pass over the cells. */
     struct Assembly

@@ -98,6 +98,23 @@ namespace sulcus
         }
       }
 
+      /** A section that ends before the records its count announced. */
+      void
+      check_not_ended(Tokenizer         &in,
+                      const char        *section,
+                      const std::size_t  announced,
+                      const std::size_t  read,
+                      const char        *what)
+      {
+        const Token next = in.peek();
+        if (!next.empty() && *next.begin == '$')
+          fail(in.file,
+               in.line_of_next(),
+               std::string(section) + " announces " + std::to_string(announced)
+                 + " " + what + ", but " + next.str() + " follows after "
+                 + std::to_string(read));
+      }
+
       void
       read_msh2_nodes(Tokenizer &in, MeshBuilder &out, TagMap &tags)
       {
@@ -107,6 +124,7 @@ namespace sulcus
                      "nodes",
                      [&](const std::size_t i)
                      {
+                       check_not_ended(in, "$Nodes", n, i, "nodes");
                        const unsigned int line = in.line_of_next();
                        tags.add(in.file, in.integer("a node tag"), i, line);
                        const double x = in.number_on_line("a node coordinate");
@@ -124,8 +142,9 @@ namespace sulcus
         read_counted(in.file,
                      n,
                      "elements",
-                     [&](std::size_t)
+                     [&](const std::size_t i)
                      {
+                       check_not_ended(in, "$Elements", n, i, "elements");
                        const unsigned int line = in.line_of_next();
                        const long long element = in.integer("an element tag");
                        const long long type = in.integer_on_line("a type");
@@ -262,7 +281,7 @@ namespace sulcus
                                 + std::to_string(numbers.size())
                                 + " numbers; expected 4 vertex numbers, "
                                   "optionally after a material number");
-                       out.polygons.start(k, line);
+                       out.polygons.start(k + 1, line); // 1-based, as in the file
                        for (std::size_t i = numbers.size() - 4;
                             i < numbers.size();
                             ++i)
@@ -338,7 +357,7 @@ namespace sulcus
                          [&](const std::size_t k)
                          {
                            const unsigned int line = in.line_of_next();
-                           out.polygons.start(k, line);
+                           out.polygons.start(k + 1, line); // 1-based, as in the file
                            out.polygons.push(in.integer("a vertex number") - 1);
                            for (unsigned int i = 1; i < 4; ++i)
                              out.polygons.push(
