@@ -491,7 +491,7 @@ namespace sulcus
     const double moved = project_boundary_vertices(result);
     report.push_back("boundary edge midpoints and face centres moved onto the "
                      "input surface, by at most "
-                     + format(moved, 3));
+                     + format(moved < 1e-12 ? 0. : moved, 3));
     const double worst = smooth_hexahedra(result.vertices, result.cells, 10);
     report.push_back("interior vertices smoothed: smallest scaled Jacobian "
                      + format(worst, 3));

@@ -355,6 +355,38 @@ namespace sulcus
 
 
   template <int dim>
+  std::pair<double, double>
+  Scene<dim>::distance_to_input(const Triangulation<dim>   &tria,
+                                const SurfaceDistance<dim> &boundary) const
+  {
+    double off = 0., missed = 0.;
+    if constexpr (dim == 3)
+      if (snapper)
+      {
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary()
+                  && cell->face(f)->boundary_id() == BoundaryId::outer)
+                for (const unsigned int v : cell->face(f)->vertex_indices())
+                  off = std::max(off,
+                                 snapper->surface().distance(
+                                   cell->face(f)->vertex(v)));
+        // The boundary is gathered on every rank: each computes the same.
+        for (const auto &t : snapper->surface().simplices())
+          for (const auto &p : t)
+            missed = std::max(missed, boundary.distance(p));
+        if (const auto *p = dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
+          off = Utilities::MPI::max(off, p->get_communicator());
+      }
+    (void)tria;
+    (void)boundary;
+    return {off, missed};
+  }
+
+
+
+  template <int dim>
   std::set<types::boundary_id>
   Scene<dim>::outer_surface_ids() const
   {

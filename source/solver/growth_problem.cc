@@ -125,6 +125,17 @@ namespace sulcus
       pcout << "mesh import: " << line << std::endl;
     distance.reinit(triangulation, scene.outer_surface_ids());
 
+    if (prm.scene.type == SceneParameters::Type::mesh)
+    {
+      // Round-off (a flat face on its own input triangle) printed as 0.
+      const auto [off_by, missed_by]
+        = scene.distance_to_input(triangulation, distance);
+      const double off    = off_by < 1e-12 ? 0. : off_by;
+      const double missed = missed_by < 1e-12 ? 0. : missed_by;
+      pcout << "mesh import: outer boundary at most " << off
+            << " from the input surface, input surface at most " << missed
+            << " from the outer boundary" << std::endl;
+    }
     const MeshQuality quality
       = compute_mesh_quality(triangulation, scene.outer_surface_ids());
     std::ostringstream text;

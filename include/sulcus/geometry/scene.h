@@ -14,7 +14,9 @@
 namespace sulcus
 {
   class SurfaceSnap;
-}
+  template <int dim>
+  class SurfaceDistance;
+} // namespace sulcus
 
 #include <set>
 #include <string>
@@ -124,6 +126,16 @@ namespace sulcus
      */
     void
     fit_to_surface(parallel::distributed::Triangulation<dim> &tria) const;
+
+    /**
+     * For an imported brain: the largest distance of a vertex of the outer
+     * boundary from the input surface, and of a vertex of the input surface
+     * from the outer boundary @p boundary (the two halves of the Hausdorff
+     * distance, sampled at vertices). Zero for built-in scenes.
+     */
+    std::pair<double, double>
+    distance_to_input(const Triangulation<dim>   &tria,
+                      const SurfaceDistance<dim> &boundary) const;
 
     /** Boundary ids that form the outer (growing) surface. */
     std::set<types::boundary_id>

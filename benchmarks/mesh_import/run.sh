@@ -1,0 +1,102 @@
+#!/bin/sh
+# Import study: every surface of SULCUS_DATA_DIR/yin2025 through
+# "sulcus --mesh-only" (read, check, tetrahedralise, split, quality), the
+# wall time of importing the 50,000-vertex human surface (median of 3), and
+# the distance between the refined boundary and the input surface as the
+# imported mesh is refined (the surface snap).
+#
+#   benchmarks/mesh_import/run.sh [BUILD_DIR] [DATA_DIR]
+#
+# Writes results.csv (one row per file), timing.csv and hausdorff.csv here.
+set -e
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "${1:-$here/../../build}" && pwd)
+export SULCUS_DATA_DIR=$(cd "${2:-$here/../../../shared/data}" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# A case: FILE SIZE GLOBAL_REFINEMENTS EXTRA_LINES -> work/case.prm
+case_prm() {
+  cat > "$work/case.prm" <<PRM
+set Dimension = 3
+subsection Scene
+  set Type      = mesh
+  set Mesh file = \${SULCUS_DATA_DIR}/yin2025/$1
+end
+subsection Mesh import
+  set Surface cell size  = $2
+  set Interior cell size = 0.4
+  set Fine band depth    = 0.1
+$4
+end
+subsection Mesh refinement
+  set Global refinements = $3
+  set Cortex refinements = 0
+end
+subsection Cortex
+  set Thickness = 0.05
+end
+subsection Output
+  set Write solution = false
+end
+PRM
+}
+
+run_case() { # -> work/log, prints seconds
+  start=$(date +%s.%N)
+  "$build/sulcus" --mesh-only --output-dir "$work/out" "$work/case.prm" \
+    > "$work/log" 2>&1 || true
+  end=$(date +%s.%N)
+  echo "$start $end" | awk '{ printf "%.2f", $2 - $1 }'
+}
+
+field() { grep -E "$1" "$work/log" | head -n 1 | sed -E "s/$2/\1/"; }
+
+echo "file,status,repairs,tetrahedra,hexahedra,min_scaled_jacobian,max_aspect_ratio,seconds,message" \
+  > "$here/results.csv"
+for f in "$SULCUS_DATA_DIR"/yin2025/*; do
+  name=$(basename "$f")
+  for extra in "" "  set Repair non-manifold edges = true"; do
+    case_prm "$name" 0.2 0 "$extra"
+    seconds=$(run_case)
+    error=$(grep '^sulcus: error:' "$work/log" | sed "s|$SULCUS_DATA_DIR/||; s/,/;/g" || true)
+    [ -z "$error" ] && break
+    [ -z "$extra" ] && first_error=$error
+  done
+  repairs=$(grep -E '^mesh import: [0-9]+ (non-manifold|small comp|degenerate|duplicate|pinched|faces flipped|tetrahedra removed)' "$work/log" \
+    | sed 's/^mesh import: //; s/,/;/g' | tr '\n' '|' | sed 's/|$//')
+  if [ -n "$error" ]; then
+    echo "$name,refused,,,,,,$seconds,$error" >> "$here/results.csv"
+  else
+    status=meshed
+    [ -n "$extra" ] && status="meshed with repair (first: $first_error)"
+    tets=$(field 'tetrahedra, volume' '^mesh import: [0-9]+ vertices, ([0-9]+) tetrahedra.*')
+    hexes=$(field 'split into' '^mesh import: split into ([0-9]+) hexahedra.*')
+    sj=$(field 'scaled Jacobian' '^mesh quality: scaled Jacobian ([-0-9.e]+) to.*')
+    ar=$(field 'aspect ratio' '.*largest aspect ratio ([0-9.e]+).*')
+    echo "$name,$status,$repairs,$tets,$hexes,$sj,$ar,$seconds," >> "$here/results.csv"
+  fi
+  first_error=
+done
+
+# Import time of the human surface, median of 3 (surface size 0.15).
+echo "run,seconds,tetrahedralise_seconds" > "$here/timing.csv"
+for r in 1 2 3; do
+  case_prm Human_wk23_whole.off 0.15 0 ""
+  s=$(run_case)
+  t=$(field 'tetrahedralised in' '.*tetrahedralised in ([0-9.e]+) s.*')
+  echo "$r,$s,$t" >> "$here/timing.csv"
+done
+
+# Boundary fidelity under refinement (surface size 0.3).
+echo "global_refinements,cells,boundary_to_input,input_to_boundary,held_vertices" > "$here/hausdorff.csv"
+for g in 0 1 2; do
+  case_prm Human_wk23_whole.off 0.3 "$g" ""
+  run_case > /dev/null
+  cells=$(field 'active cells' '^mesh quality: ([0-9]+) active cells.*')
+  off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) from.*')
+  missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) from.*')
+  held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
+  echo "$g,$cells,$off,$missed,${held:-0}" >> "$here/hausdorff.csv"
+done
+cat "$here/results.csv" "$here/timing.csv" "$here/hausdorff.csv"
