@@ -17,6 +17,7 @@
 #include <sulcus/solver/growth_problem.h>
 #include <sulcus/solver/problem_parameters.h>
 
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -96,11 +97,14 @@ namespace
               std::string             &failure)
   {
     TeeStream screen(std::cout);
-    // Constructing the problem parses the dimension-dependent parameters,
-    // so --validate checks those too.
-    GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
     if (cl.validate)
     {
+      // Constructing the problem parses the dimension-dependent parameters,
+      // so --validate checks those too; the mesh file is checked after the
+      // problem (and its timer) is gone.
+      {
+        GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
+      }
       if (parameters.scene.type == SceneParameters::Type::mesh)
         for (const auto &line :
              check_mesh_file(parameters.scene.import, MPI_COMM_WORLD))
@@ -110,18 +114,35 @@ namespace
         std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
       return;
     }
-    if (root)
+
+    // An input error found while running (a mesh file the import refuses)
+    // is rethrown once the problem is destroyed, so that its timer does not
+    // see an exception in flight.
+    std::exception_ptr error;
     {
-      std::filesystem::create_directories(output_dir);
-      std::ofstream used(output_dir + "/parameters.prm");
-      prm.print_parameters(used, ParameterHandler::ShortPRM);
-      screen.open_file(output_dir + "/log.txt");
+      GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
+      if (root)
+      {
+        std::filesystem::create_directories(output_dir);
+        std::ofstream used(output_dir + "/parameters.prm");
+        prm.print_parameters(used, ParameterHandler::ShortPRM);
+        screen.open_file(output_dir + "/log.txt");
+      }
+      MPI_Barrier(MPI_COMM_WORLD);
+      try
+      {
+        if (cl.mesh_only)
+          problem.write_mesh();
+        else
+          failure = problem.run();
+      }
+      catch (const InputError &)
+      {
+        error = std::current_exception();
+      }
     }
-    MPI_Barrier(MPI_COMM_WORLD);
-    if (cl.mesh_only)
-      problem.write_mesh();
-    else
-      failure = problem.run();
+    if (error)
+      std::rethrow_exception(error);
   }
 
 

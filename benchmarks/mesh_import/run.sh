@@ -72,7 +72,7 @@ for f in "$SULCUS_DATA_DIR"/yin2025/*; do
     [ -n "$extra" ] && status="meshed with repair (first: $first_error)"
     tets=$(field 'tetrahedra, volume' '^mesh import: [0-9]+ vertices, ([0-9]+) tetrahedra.*')
     hexes=$(field 'split into' '^mesh import: split into ([0-9]+) hexahedra.*')
-    sj=$(field 'scaled Jacobian' '^mesh quality: scaled Jacobian ([-0-9.e]+) to.*')
+    sj=$(field '^mesh quality: scaled Jacobian' '^mesh quality: scaled Jacobian ([-0-9.e]+) to.*')
     ar=$(field 'aspect ratio' '.*largest aspect ratio ([0-9.e]+).*')
     echo "$name,$status,$repairs,$tets,$hexes,$sj,$ar,$seconds," >> "$here/results.csv"
   fi
@@ -88,15 +88,17 @@ for r in 1 2 3; do
   echo "$r,$s,$t" >> "$here/timing.csv"
 done
 
-# Boundary fidelity under refinement (surface size 0.3).
-echo "global_refinements,cells,boundary_to_input,input_to_boundary,held_vertices" > "$here/hausdorff.csv"
-for g in 0 1 2; do
-  case_prm Human_wk23_whole.off 0.3 "$g" ""
+# Boundary fidelity under refinement (surface size 0.4).
+echo "global_refinements,cells,boundary_to_input_max,input_to_boundary_max,boundary_to_input_mean,input_to_boundary_mean,held_vertices" > "$here/hausdorff.csv"
+for g in 0 1; do  # level 2 (1 M cells) takes more than 3 min and 6 GB
+  case_prm Human_wk23_whole.off 0.4 "$g" ""
   run_case > /dev/null
   cells=$(field 'active cells' '^mesh quality: ([0-9]+) active cells.*')
-  off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) from.*')
-  missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) from.*')
+  off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) .mean.*')
+  missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) .mean.*')
+  off_mean=$(field 'outer boundary at most' '.*outer boundary at most [0-9.e-]+ .mean ([0-9.e-]+). from the input.*')
+  missed_mean=$(field 'outer boundary at most' '.*input surface at most [0-9.e-]+ .mean ([0-9.e-]+). from the outer.*')
   held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
-  echo "$g,$cells,$off,$missed,${held:-0}" >> "$here/hausdorff.csv"
+  echo "$g,$cells,$off,$missed,$off_mean,$missed_mean,${held:-0}" >> "$here/hausdorff.csv"
 done
 cat "$here/results.csv" "$here/timing.csv" "$here/hausdorff.csv"

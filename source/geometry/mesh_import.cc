@@ -61,8 +61,8 @@ namespace sulcus
         const char       *value = std::getenv(name.c_str());
         if (name.empty() || value == nullptr)
           throw InputError(entry,
-                           "the environment variable '" + name
-                             + "' used in '" + text + "' is not set");
+                           "the environment variable '" + name + "' used in '"
+                             + text + "' is not set");
         out += value;
       }
       return out;
@@ -116,8 +116,8 @@ namespace sulcus
       }
       report.push_back("extent " + format(hi[0] - lo[0]) + " x "
                        + format(hi[1] - lo[1]) + " x " + format(hi[2] - lo[2])
-                       + (prm.centre ? ", centred" : "")
-                       + ", length unit " + format(length, 6));
+                       + (prm.centre ? ", centred" : "") + ", length unit "
+                       + format(length, 6));
       return length;
     }
 
@@ -139,7 +139,8 @@ namespace sulcus
           if (it != seen.end())
             seen.erase(it);
           else
-            seen[key] = {{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4], t[k]}};
+            seen[key]
+              = {{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4], t[k]}};
         }
       std::vector<std::array<Point<3>, 3>> result;
       for (const auto &[key, f] : seen)
@@ -208,8 +209,8 @@ namespace sulcus
       options.min_component_fraction = prm.min_component_fraction;
       options.repair_hint = "set 'Repair non-manifold edges = true' in "
                             "subsection Mesh import to drop the extra faces";
-      options.keep_hint = "set 'Keep largest component = true' in subsection "
-                          "Mesh import to mesh the largest";
+      options.keep_hint   = "set 'Keep largest component = true' in subsection "
+                            "Mesh import to mesh the largest";
       ClosedSurface surface = check_closed_surface(input, prm.file, options);
       surface.report.insert(surface.report.begin(),
                             "read " + std::to_string(input.vertices.size())
@@ -234,7 +235,8 @@ namespace sulcus
     double
     project_boundary_vertices(ImportedMesh &mesh)
     {
-      const auto on_boundary = boundary_vertices(mesh.cells, mesh.vertices.size());
+      const auto on_boundary
+        = boundary_vertices(mesh.cells, mesh.vertices.size());
       const auto around = cells_at_vertices(mesh.cells, mesh.vertices.size());
       const auto worst_corner = [&](const unsigned int v)
       { return worst_scaled_jacobian(around[v], mesh.cells, mesh.vertices); };
@@ -359,24 +361,24 @@ namespace sulcus
   {
     file = expand_variables(mesh_file, "Scene/Mesh file");
     prm.enter_subsection(section);
-    unit_scale               = prm.get_double("Unit scale");
-    centre                   = prm.get_bool("Centre");
-    const std::string axis   = prm.get("Normalisation axis");
-    normalisation_axis       = axis == "none" ? -1 : axis[0] - 'x';
-    const std::string name   = prm.get("Model");
-    model                    = name == "left half"    ? Model::left_half
-                               : name == "right half" ? Model::right_half
-                                                      : Model::whole;
-    symmetry_axis            = prm.get("Symmetry axis")[0] - 'x';
-    symmetry_position        = prm.get_double("Symmetry plane position");
-    repair_non_manifold      = prm.get_bool("Repair non-manifold edges");
-    keep_largest             = prm.get_bool("Keep largest component");
-    min_component_fraction   = prm.get_double("Minimum component fraction");
-    surface_cell_size        = prm.get_double("Surface cell size");
-    interior_cell_size       = prm.get_double("Interior cell size");
-    fine_band                = prm.get_double("Fine band depth");
-    grading                  = prm.get_double("Size grading");
-    surface_accuracy         = prm.get_double("Surface accuracy");
+    unit_scale             = prm.get_double("Unit scale");
+    centre                 = prm.get_bool("Centre");
+    const std::string axis = prm.get("Normalisation axis");
+    normalisation_axis     = axis == "none" ? -1 : axis[0] - 'x';
+    const std::string name = prm.get("Model");
+    model                  = name == "left half"    ? Model::left_half
+                             : name == "right half" ? Model::right_half
+                                                    : Model::whole;
+    symmetry_axis          = prm.get("Symmetry axis")[0] - 'x';
+    symmetry_position      = prm.get_double("Symmetry plane position");
+    repair_non_manifold    = prm.get_bool("Repair non-manifold edges");
+    keep_largest           = prm.get_bool("Keep largest component");
+    min_component_fraction = prm.get_double("Minimum component fraction");
+    surface_cell_size      = prm.get_double("Surface cell size");
+    interior_cell_size     = prm.get_double("Interior cell size");
+    fine_band              = prm.get_double("Fine band depth");
+    grading                = prm.get_double("Size grading");
+    surface_accuracy       = prm.get_double("Surface accuracy");
     prm.leave_subsection();
 
     if (!(unit_scale > 0.))
@@ -469,10 +471,8 @@ namespace sulcus
                                            surface.vertices[t[1]],
                                            surface.vertices[t[2]]}};
         if (!result.has_symmetry
-            || !on_plane(tri,
-                         result.symmetry_axis,
-                         result.symmetry_position,
-                         1e-9))
+            || !on_plane(
+              tri, result.symmetry_axis, result.symmetry_position, 1e-9))
           result.surface.push_back(tri);
       }
     }
@@ -524,17 +524,18 @@ namespace sulcus
     surface     = Utilities::MPI::broadcast(comm, surface, 0);
     cells       = Utilities::MPI::broadcast(comm, cells, 0);
     mesh.report = Utilities::MPI::broadcast(comm, mesh.report, 0);
-    const auto plane = Utilities::MPI::broadcast(
-      comm,
-      std::make_tuple(mesh.has_symmetry,
-                      mesh.symmetry_axis,
-                      mesh.symmetry_position,
-                      mesh.length_unit),
-      0);
+    const auto plane
+      = Utilities::MPI::broadcast(comm,
+                                  std::make_tuple(mesh.has_symmetry,
+                                                  mesh.symmetry_axis,
+                                                  mesh.symmetry_position,
+                                                  mesh.length_unit),
+                                  0);
     std::tie(mesh.has_symmetry,
              mesh.symmetry_axis,
              mesh.symmetry_position,
-             mesh.length_unit) = plane;
+             mesh.length_unit)
+      = plane;
     if (root)
       return mesh;
 

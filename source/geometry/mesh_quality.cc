@@ -20,9 +20,9 @@ namespace sulcus
       for (unsigned int d = 0; d < dim; ++d)
       {
         const unsigned int   w = v ^ (1u << d);
-        const Tensor<1, dim> e = (v & (1u << d)) ? corners[v] - corners[w]
-                                                 : corners[w] - corners[v];
-        edges[d]               = e;
+        const Tensor<1, dim> e
+          = (v & (1u << d)) ? corners[v] - corners[w] : corners[w] - corners[v];
+        edges[d] = e;
         lengths *= e.norm();
       }
       worst = std::min(worst, determinant(edges) / lengths);
@@ -41,9 +41,8 @@ namespace sulcus
         << max_scaled_jacobian << " (worst cell at " << worst_cell_centre
         << "), largest aspect ratio " << max_aspect_ratio << "\n"
         << "mesh quality: surface cells " << min_surface_face_size << " to "
-        << max_surface_face_size << " wide, at most "
-        << max_surface_cell_depth << " deep: at least "
-        << thickness / max_surface_cell_depth
+        << max_surface_face_size << " wide, at most " << max_surface_cell_depth
+        << " deep: at least " << thickness / max_surface_cell_depth
         << " cells across the initial thickness " << thickness << std::endl;
   }
 
@@ -56,8 +55,7 @@ namespace sulcus
   {
     MeshQuality q;
     double      min_j = std::numeric_limits<double>::max(), max_j = -min_j;
-    double      max_aspect = 0., min_face = min_j, max_face = 0.,
-           max_depth       = 0.;
+    double     max_aspect = 0., min_face = min_j, max_face = 0., max_depth = 0.;
     Point<dim> worst;
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -89,8 +87,8 @@ namespace sulcus
             const double size = cell->face(f)->diameter();
             min_face          = std::min(min_face, size);
             max_face          = std::max(max_face, size);
-            max_depth         = std::max(max_depth,
-                                 cell->measure() / cell->face(f)->measure());
+            max_depth
+              = std::max(max_depth, cell->measure() / cell->face(f)->measure());
           }
       }
 

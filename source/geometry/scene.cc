@@ -13,8 +13,8 @@
 #include <sulcus/geometry/surface_snap.h>
 
 #include <cmath>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 namespace sulcus
 {
@@ -95,13 +95,13 @@ namespace sulcus
                                     const unsigned int dim)
   {
     prm.enter_subsection("Scene");
-    const std::string name = prm.get("Type");
-    type                   = name == "layer"  ? Type::layer
-                             : name == "box"  ? Type::box
-                             : name == "mesh" ? Type::mesh
-                                              : Type::ellipsoid;
+    const std::string name      = prm.get("Type");
+    type                        = name == "layer"  ? Type::layer
+                                  : name == "box"  ? Type::box
+                                  : name == "mesh" ? Type::mesh
+                                                   : Type::ellipsoid;
     const std::string mesh_file = prm.get("Mesh file");
-    semi_axes              = Utilities::string_to_double(
+    semi_axes                   = Utilities::string_to_double(
       Utilities::split_string_list(prm.get("Semi-axes")));
     layer_width = prm.get_double("Layer width");
     layer_depth = prm.get_double("Layer depth");
@@ -116,8 +116,7 @@ namespace sulcus
                          "an imported brain is three-dimensional: set "
                          "Dimension = 3");
       if (mesh_file.empty())
-        throw InputError("Scene/Mesh file",
-                         "Type = mesh needs a Mesh file");
+        throw InputError("Scene/Mesh file", "Type = mesh needs a Mesh file");
       import.parse_parameters(prm, mesh_file);
     }
     if (type == Type::ellipsoid && semi_axes.size() != dim)
@@ -254,11 +253,12 @@ namespace sulcus
   {
     if constexpr (dim == 3)
     {
-      const ImportedMesh mesh = import_mesh(prm.import, tria.get_communicator());
-      report                  = mesh.report;
-      has_symmetry            = mesh.has_symmetry;
-      symmetry_axis           = mesh.symmetry_axis;
-      symmetry_position       = mesh.symmetry_position;
+      const ImportedMesh mesh
+        = import_mesh(prm.import, tria.get_communicator());
+      report            = mesh.report;
+      has_symmetry      = mesh.has_symmetry;
+      symmetry_axis     = mesh.symmetry_axis;
+      symmetry_position = mesh.symmetry_position;
       tria.create_triangulation(mesh.vertices, mesh.cells, SubCellData());
 
       Point<dim> lo = mesh.vertices.front(), hi = lo;
@@ -355,33 +355,53 @@ namespace sulcus
 
 
   template <int dim>
-  std::pair<double, double>
+  std::array<double, 4>
   Scene<dim>::distance_to_input(const Triangulation<dim>   &tria,
                                 const SurfaceDistance<dim> &boundary) const
   {
-    double off = 0., missed = 0.;
+    double off = 0., missed = 0., off_sum = 0., missed_sum = 0.;
+    double n_off = 0., n_missed = 0.;
     if constexpr (dim == 3)
       if (snapper)
       {
+        // Boundary vertices of owned cells (shared ones counted per face:
+        // the mean is over face corners).
         for (const auto &cell : tria.active_cell_iterators())
           if (cell->is_locally_owned())
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary()
                   && cell->face(f)->boundary_id() == BoundaryId::outer)
                 for (const unsigned int v : cell->face(f)->vertex_indices())
-                  off = std::max(off,
-                                 snapper->surface().distance(
-                                   cell->face(f)->vertex(v)));
+                {
+                  const double d
+                    = snapper->surface().distance(cell->face(f)->vertex(v));
+                  off = std::max(off, d);
+                  off_sum += d;
+                  n_off += 1.;
+                }
         // The boundary is gathered on every rank: each computes the same.
         for (const auto &t : snapper->surface().simplices())
           for (const auto &p : t)
-            missed = std::max(missed, boundary.distance(p));
-        if (const auto *p = dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
-          off = Utilities::MPI::max(off, p->get_communicator());
+          {
+            const double d = boundary.distance(p);
+            missed         = std::max(missed, d);
+            missed_sum += d;
+            n_missed += 1.;
+          }
+        if (const auto *p
+            = dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
+        {
+          off     = Utilities::MPI::max(off, p->get_communicator());
+          off_sum = Utilities::MPI::sum(off_sum, p->get_communicator());
+          n_off   = Utilities::MPI::sum(n_off, p->get_communicator());
+        }
       }
     (void)tria;
     (void)boundary;
-    return {off, missed};
+    return {{off,
+             missed,
+             n_off > 0. ? off_sum / n_off : 0.,
+             n_missed > 0. ? missed_sum / n_missed : 0.}};
   }
 
 

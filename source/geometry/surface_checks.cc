@@ -12,7 +12,7 @@ namespace sulcus
   weld_coincident_vertices(SurfaceMesh &surface)
   {
     std::map<std::array<double, 3>, unsigned int> first;
-    std::vector<unsigned int> renumber(surface.vertices.size());
+    std::vector<unsigned int>     renumber(surface.vertices.size());
     std::vector<dealii::Point<3>> kept;
     for (unsigned int v = 0; v < surface.vertices.size(); ++v)
     {

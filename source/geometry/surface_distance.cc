@@ -143,7 +143,7 @@ namespace sulcus
         all.insert(all.end(), g.begin(), g.end());
     }
 
-    const unsigned int per_simplex = dim * dim;
+    const unsigned int                       per_simplex = dim * dim;
     std::vector<std::array<Point<dim>, dim>> simplices(all.size()
                                                        / per_simplex);
     for (unsigned int i = 0; i < simplices.size(); ++i)
@@ -195,8 +195,8 @@ namespace sulcus
     // Ask the tree for the k nearest boxes; the nearest face is among them
     // once the k-th box is farther than the best exact distance found.
     // (A single query for all boxes would sort the whole tree per point.)
-    best               = std::numeric_limits<double>::max();
-    std::size_t best_i = faces.size();
+    best                      = std::numeric_limits<double>::max();
+    std::size_t        best_i = faces.size();
     std::vector<Value> candidates;
     for (std::size_t k = 8;; k *= 4)
     {
@@ -233,7 +233,8 @@ namespace sulcus
   {
     Point<dim>        closest;
     double            best = 0.;
-    const std::size_t i = nearest(p, [](std::size_t) { return true; }, closest, best);
+    const std::size_t i    = nearest(
+      p, [](std::size_t) { return true; }, closest, best);
     if (direction != nullptr)
     {
       const double scale

@@ -144,9 +144,9 @@ namespace sulcus
         result.largest_held_distance
           = std::max(result.largest_held_distance, p.distance(original[i]));
       }
-    const MPI_Comm comm  = tria.get_communicator();
-    result.moved         = Utilities::MPI::sum(result.moved, comm);
-    result.held          = Utilities::MPI::sum(result.held, comm);
+    const MPI_Comm comm = tria.get_communicator();
+    result.moved        = Utilities::MPI::sum(result.moved, comm);
+    result.held         = Utilities::MPI::sum(result.held, comm);
     result.largest_held_distance
       = Utilities::MPI::max(result.largest_held_distance, comm);
     return result;

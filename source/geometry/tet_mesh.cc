@@ -1,5 +1,5 @@
-#include <sulcus/base/input_error.h>
 #include <sulcus/base/disjoint_sets.h>
+#include <sulcus/base/input_error.h>
 #include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/geometry/tet_mesh.h>
 
@@ -82,10 +82,9 @@ namespace sulcus
                        "the mesh is tangled: tetrahedron "
                          + std::to_string(odd + 1) + " is inverted against "
                          + std::to_string(std::max(n_negative, n_positive))
-                         + " of the "
-                         + std::to_string(mesh.tetrahedra.size())
-                         + " tetrahedra (" + std::to_string(
-                           std::min(n_negative, n_positive))
+                         + " of the " + std::to_string(mesh.tetrahedra.size())
+                         + " tetrahedra ("
+                         + std::to_string(std::min(n_negative, n_positive))
                          + " inverted)");
     }
     if (n_negative == 0)
@@ -118,8 +117,8 @@ namespace sulcus
      */
     bool
     mark_extra_groups(const std::vector<std::array<unsigned int, 4>> &tets,
-                      const std::vector<unsigned int>               &star,
-                      std::vector<char>                             &remove)
+                      const std::vector<unsigned int>                &star,
+                      std::vector<char>                              &remove)
     {
       if (star.size() < 2)
         return false;
@@ -157,7 +156,7 @@ namespace sulcus
       for (unsigned int t = 0; t < mesh.tetrahedra.size(); ++t)
         for (const unsigned int v : mesh.tetrahedra[t])
           vertex_tets[v].push_back(t);
-      std::vector<char> remove(mesh.tetrahedra.size(), 0);
+      std::vector<char>         remove(mesh.tetrahedra.size(), 0);
       std::vector<unsigned int> star;
       for (unsigned int v = 0; v < mesh.vertices.size(); ++v)
       {
@@ -223,11 +222,11 @@ namespace sulcus
     const auto edge = [&](unsigned int a, unsigned int b)
     {
       const std::array<unsigned int, 2> key{{std::min(a, b), std::max(a, b)}};
-      const auto it = edge_vertex.find(key);
+      const auto                        it = edge_vertex.find(key);
       if (it != edge_vertex.end())
         return it->second;
-      return edge_vertex[key] = add_point(
-               Point<3>((mesh.vertices[a] + mesh.vertices[b]) / 2.));
+      return edge_vertex[key]
+             = add_point(Point<3>((mesh.vertices[a] + mesh.vertices[b]) / 2.));
     };
     const auto face = [&](unsigned int a, unsigned int b, unsigned int c)
     {
@@ -248,8 +247,8 @@ namespace sulcus
       const unsigned int o = add_point(centre);
       // Corner a with the other three (b, c, d) in an order that keeps
       // (b - a, c - a, d - a) right-handed: even permutations of t.
-      static constexpr unsigned int corners[4][4] = {
-        {0, 1, 2, 3}, {1, 0, 3, 2}, {2, 0, 1, 3}, {3, 0, 2, 1}};
+      static constexpr unsigned int corners[4][4]
+        = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 0, 1, 3}, {3, 0, 2, 1}};
       for (const auto &k : corners)
       {
         const unsigned int a = t[k[0]], b = t[k[1]], c = t[k[2]], d = t[k[3]];
@@ -336,8 +335,10 @@ namespace sulcus
     for (const auto &c : cells)
       for (unsigned int l = 0; l < GeometryInfo<3>::lines_per_cell; ++l)
       {
-        const unsigned int a = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 0)];
-        const unsigned int b = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 1)];
+        const unsigned int a
+          = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 0)];
+        const unsigned int b
+          = c.vertices[GeometryInfo<3>::line_to_cell_vertices(l, 1)];
         neighbours[a].push_back(b);
         neighbours[b].push_back(a);
       }
@@ -354,16 +355,18 @@ namespace sulcus
           Point<3> mean;
           for (const unsigned int w : neighbours[v])
             mean += vertices[w] / double(neighbours[v].size());
-          const double   before = worst_scaled_jacobian(around[v], cells, vertices);
-          const Point<3> old    = vertices[v];
-          vertices[v]           = mean;
+          const double before
+            = worst_scaled_jacobian(around[v], cells, vertices);
+          const Point<3> old = vertices[v];
+          vertices[v]        = mean;
           if (worst_scaled_jacobian(around[v], cells, vertices) <= before)
             vertices[v] = old;
         }
 
     double worst = 1.;
     for (unsigned int v = 0; v < vertices.size(); ++v)
-      worst = std::min(worst, worst_scaled_jacobian(around[v], cells, vertices));
+      worst
+        = std::min(worst, worst_scaled_jacobian(around[v], cells, vertices));
     return worst;
   }
 } // namespace sulcus

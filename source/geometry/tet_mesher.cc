@@ -23,12 +23,11 @@ namespace sulcus
     using Kernel      = CGAL::Exact_predicates_inexact_constructions_kernel;
     using CgalPoint   = Kernel::Point_3;
     using CgalSurface = CGAL::Surface_mesh<CgalPoint>;
-    using Domain =
-      CGAL::Polyhedral_mesh_domain_with_features_3<Kernel, CgalSurface>;
-    using Tr   = CGAL::Mesh_triangulation_3<Domain,
-                                          CGAL::Default,
-                                          CGAL::Sequential_tag>::type;
-    using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr,
+    using Domain
+      = CGAL::Polyhedral_mesh_domain_with_features_3<Kernel, CgalSurface>;
+    using Tr = CGAL::
+      Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
+    using C3t3     = CGAL::Mesh_complex_3_in_triangulation_3<Tr,
                                                          Domain::Corner_index,
                                                          Domain::Curve_index>;
     using Criteria = CGAL::Mesh_criteria_3<Tr>;
@@ -37,7 +36,7 @@ namespace sulcus
     to_cgal(const std::vector<Point<3>>                    &vertices,
             const std::vector<std::array<unsigned int, 3>> &triangles)
     {
-      CgalSurface                             mesh;
+      CgalSurface                            mesh;
       std::vector<CgalSurface::Vertex_index> index;
       index.reserve(vertices.size());
       for (const auto &p : vertices)
@@ -95,8 +94,7 @@ namespace sulcus
       {
         const double d = distance.distance(Point<3>(p.x(), p.y(), p.z()));
         const double s
-          = sizes.surface
-            + sizes.grading * std::max(0., d - sizes.fine_band);
+          = sizes.surface + sizes.grading * std::max(0., d - sizes.fine_band);
         return std::min(s, sizes.interior);
       }
 
@@ -130,13 +128,13 @@ namespace sulcus
     // A surface Delaunay ball of radius r carries a triangle with edges
     // about r*sqrt(3); the radius bound follows from the target edge.
     const double   radius = sizes.surface / std::sqrt(3.);
-    const Criteria criteria(
-      params::edge_size = sizes.surface,
-      params::facet_angle = 25.,
-      params::facet_size = radius,
-      params::facet_distance = sizes.surface_distance_fraction * sizes.surface,
-      params::cell_radius_edge_ratio = 2.,
-      params::cell_size = cell_size);
+    const Criteria criteria(params::edge_size   = sizes.surface,
+                            params::facet_angle = 25.,
+                            params::facet_size  = radius,
+                            params::facet_distance
+                            = sizes.surface_distance_fraction * sizes.surface,
+                            params::cell_radius_edge_ratio = 2.,
+                            params::cell_size              = cell_size);
     // A manifold boundary: without it Mesh_3 may pinch thin parts of the
     // brain into edges and vertices shared by otherwise separate cells,
     // which p4est's balance cannot handle (it aborts). Then sliver
@@ -144,15 +142,13 @@ namespace sulcus
     // dihedral angle as far as possible within the time limit). ODT
     // smoothing before them was tried: it doubled the meshing time and left
     // the worst hexahedron as bad (scaled Jacobian 0.035 against 0.046).
-    const C3t3 c3t3
-      = CGAL::make_mesh_3<C3t3>(domain,
-                                criteria,
-                                params::manifold(),
-                                params::no_odt(),
-                                params::perturb(params::time_limit = 20.,
-                                                params::sliver_bound = 0.),
-                                params::exude(params::time_limit = 20.,
-                                              params::sliver_bound = 0.));
+    const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(
+      domain,
+      criteria,
+      params::manifold(),
+      params::no_odt(),
+      params::perturb(params::time_limit = 20., params::sliver_bound = 0.),
+      params::exude(params::time_limit = 20., params::sliver_bound = 0.));
 
     TetMesh                               mesh;
     std::map<Tr::Vertex_handle, unsigned> number;
@@ -193,8 +189,9 @@ namespace sulcus
     double n[3] = {0., 0., 0.};
     n[axis]     = keep_below ? 1. : -1.;
     const Kernel::Plane_3 plane(n[0], n[1], n[2], -n[axis] * position);
-    CGAL::Polygon_mesh_processing::clip(
-      mesh, plane, CGAL::parameters::clip_volume(true));
+    CGAL::Polygon_mesh_processing::clip(mesh,
+                                        plane,
+                                        CGAL::parameters::clip_volume(true));
     CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
     mesh.collect_garbage();
     from_cgal(mesh, vertices, triangles);

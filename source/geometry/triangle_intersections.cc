@@ -14,8 +14,11 @@ namespace sulcus
     const std::vector<std::array<unsigned int, 3>> &triangles)
   {
     using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using Box    = CGAL::Box_intersection_d::
-      Box_with_handle_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
+    using Box    = CGAL::Box_intersection_d::Box_with_handle_d<
+      double,
+      3,
+      std::size_t,
+      CGAL::Box_intersection_d::ID_EXPLICIT>;
 
     std::vector<Kernel::Triangle_3> cgal_triangles;
     std::vector<Box>                boxes;

@@ -213,8 +213,7 @@ namespace sulcus
               + std::to_string(h[b].hi) + " is shared by "
               + std::to_string(live.size())
               + " faces, so the surface is not a manifold there ("
-              + std::to_string(n_bad)
-              + " such edges); " + options.repair_hint);
+              + std::to_string(n_bad) + " such edges); " + options.repair_hint);
         ++report.non_manifold_edges;
         std::vector<std::pair<double, unsigned int>> by_area;
         for (const unsigned int f : live)

@@ -128,13 +128,13 @@ namespace sulcus
     if (prm.scene.type == SceneParameters::Type::mesh)
     {
       // Round-off (a flat face on its own input triangle) printed as 0.
-      const auto [off_by, missed_by]
-        = scene.distance_to_input(triangulation, distance);
-      const double off    = off_by < 1e-12 ? 0. : off_by;
-      const double missed = missed_by < 1e-12 ? 0. : missed_by;
-      pcout << "mesh import: outer boundary at most " << off
-            << " from the input surface, input surface at most " << missed
-            << " from the outer boundary" << std::endl;
+      auto d = scene.distance_to_input(triangulation, distance);
+      for (auto &x : d)
+        x = x < 1e-12 ? 0. : x;
+      pcout << "mesh import: outer boundary at most " << d[0] << " (mean "
+            << d[2] << ") from the input surface, input surface "
+            << "at most " << d[1] << " (mean " << d[3]
+            << ") from the outer boundary" << std::endl;
     }
     const MeshQuality quality
       = compute_mesh_quality(triangulation, scene.outer_surface_ids());
@@ -153,8 +153,8 @@ namespace sulcus
                          : std::string("Scene"),
                        0,
                        "the mesh has an inverted cell (scaled Jacobian "
-                         + std::to_string(quality.min_scaled_jacobian)
-                         + ") at " + where.str());
+                         + std::to_string(quality.min_scaled_jacobian) + ") at "
+                         + where.str());
     }
   }
 
@@ -599,7 +599,8 @@ namespace sulcus
       double       position;
       if (scene.symmetry_plane(axis, position))
         // A half brain: the whole brain's surface over its hull.
-        gi = 2. * measure / surface.mirrored_convex_hull_measure(axis, position);
+        gi
+          = 2. * measure / surface.mirrored_convex_hull_measure(axis, position);
       else
         gi = (scene.has_closed_surface() ? 1. : 2.) * measure
              / surface.convex_hull_measure();

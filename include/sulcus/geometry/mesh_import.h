@@ -36,16 +36,16 @@ namespace sulcus
     void
     parse_parameters(ParameterHandler &prm, const std::string &file);
 
-    std::string  file;
-    double       unit_scale = 1.;
-    bool         centre     = true;
+    std::string file;
+    double      unit_scale = 1.;
+    bool        centre     = true;
     /** Axis whose half-extent becomes the unit length; -1: none. */
-    int          normalisation_axis = 0;
-    Model        model              = Model::whole;
- unsigned int symmetry_axis      = 0;
-    double       symmetry_position  = 0.;
-    bool         repair_non_manifold = false;
-    bool         keep_largest        = false;
+    int          normalisation_axis     = 0;
+    Model        model                  = Model::whole;
+    unsigned int symmetry_axis          = 0;
+    double       symmetry_position      = 0.;
+    bool         repair_non_manifold    = false;
+    bool         keep_largest           = false;
     double       min_component_fraction = 0.05;
     double       surface_cell_size      = 0.1;
     double       interior_cell_size     = 0.3;

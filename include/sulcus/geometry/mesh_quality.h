@@ -28,13 +28,13 @@ namespace sulcus
    */
   struct MeshQuality
   {
-    unsigned long long n_cells               = 0;
-    unsigned long long n_surface_faces       = 0;
-    double             min_scaled_jacobian   = 0.;
-    double             max_scaled_jacobian   = 0.;
-    double             max_aspect_ratio      = 0.;
-    double             min_surface_face_size = 0.;
-    double             max_surface_face_size = 0.;
+    unsigned long long n_cells                = 0;
+    unsigned long long n_surface_faces        = 0;
+    double             min_scaled_jacobian    = 0.;
+    double             max_scaled_jacobian    = 0.;
+    double             max_aspect_ratio       = 0.;
+    double             min_surface_face_size  = 0.;
+    double             max_surface_face_size  = 0.;
     double             max_surface_cell_depth = 0.;
     /** The cell with the smallest scaled Jacobian, by its centre. */
     Point<3> worst_cell_centre;
@@ -54,7 +54,8 @@ namespace sulcus
   template <int dim>
   double
   scaled_jacobian(
-    const std::array<Point<dim>, GeometryInfo<dim>::vertices_per_cell> &corners);
+    const std::array<Point<dim>, GeometryInfo<dim>::vertices_per_cell>
+      &corners);
 
   template <int dim>
   MeshQuality

@@ -9,6 +9,7 @@
 #include <sulcus/geometry/mesh_import.h>
 #include <sulcus/physics/cortical_profile.h>
 
+#include <array>
 #include <memory>
 
 namespace sulcus
@@ -64,15 +65,15 @@ namespace sulcus
     void
     parse_parameters(ParameterHandler &prm, unsigned int dim);
 
-    Type                type = Type::ellipsoid;
-    std::vector<double> semi_axes;
+    Type                 type = Type::ellipsoid;
+    std::vector<double>  semi_axes;
     MeshImportParameters import;
-    double              layer_width         = 1.;
-    double              layer_depth         = 0.5;
-    Lateral             lateral             = Lateral::periodic;
-    unsigned int        global_refinements  = 3;
-    unsigned int        cortex_refinements  = 2;
-    double              cortex_depth_factor = 2.;
+    double               layer_width         = 1.;
+    double               layer_depth         = 0.5;
+    Lateral              lateral             = Lateral::periodic;
+    unsigned int         global_refinements  = 3;
+    unsigned int         cortex_refinements  = 2;
+    double               cortex_depth_factor = 2.;
   };
 
   /**
@@ -131,9 +132,10 @@ namespace sulcus
      * For an imported brain: the largest distance of a vertex of the outer
      * boundary from the input surface, and of a vertex of the input surface
      * from the outer boundary @p boundary (the two halves of the Hausdorff
-     * distance, sampled at vertices). Zero for built-in scenes.
+     * distance, sampled at vertices), then the means of the two. Zero for
+     * built-in scenes.
      */
-    std::pair<double, double>
+    std::array<double, 4>
     distance_to_input(const Triangulation<dim>   &tria,
                       const SurfaceDistance<dim> &boundary) const;
 
@@ -174,18 +176,17 @@ namespace sulcus
 
   private:
     void
-    create_imported_mesh(
-      parallel::distributed::Triangulation<dim> &tria) const;
+    create_imported_mesh(parallel::distributed::Triangulation<dim> &tria) const;
 
     SceneParameters prm;
     /** Filled by create_coarse_mesh() for an imported mesh. */
-    mutable std::vector<std::string> report;
-    mutable bool                     has_symmetry      = false;
-    mutable unsigned int             symmetry_axis     = 0;
-    mutable double                   symmetry_position = 0.;
-    mutable double                   imported_length   = 1.;
-    mutable Point<dim>               imported_centre;
-    mutable Tensor<1, dim>           imported_half_extent;
+    mutable std::vector<std::string>           report;
+    mutable bool                               has_symmetry      = false;
+    mutable unsigned int                       symmetry_axis     = 0;
+    mutable double                             symmetry_position = 0.;
+    mutable double                             imported_length   = 1.;
+    mutable Point<dim>                         imported_centre;
+    mutable Tensor<1, dim>                     imported_half_extent;
     mutable std::shared_ptr<const SurfaceSnap> snapper;
   };
 } // namespace sulcus

@@ -14,9 +14,9 @@ namespace sulcus
   /** What check_closed_surface() may repair, and how it tells the user. */
   struct SurfaceCheckOptions
   {
-    bool        repair_non_manifold    = false;
-    bool        keep_largest           = false;
-    double      min_component_fraction = 0.05;
+    bool   repair_non_manifold    = false;
+    bool   keep_largest           = false;
+    double min_component_fraction = 0.05;
     /** Appended to a refusal of non-manifold edges. */
     std::string repair_hint;
     /** Appended to a refusal of several large components. */

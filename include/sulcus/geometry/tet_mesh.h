@@ -86,8 +86,8 @@ namespace sulcus
    * faces are planar quadrilaterals).
    */
   void
-  split_into_hexahedra(const TetMesh          &mesh,
-                       std::vector<Point<3>>  &vertices,
+  split_into_hexahedra(const TetMesh            &mesh,
+                       std::vector<Point<3>>    &vertices,
                        std::vector<CellData<3>> &cells);
 
   /** Which of the @p n_vertices lie on a face of only one of the hexahedra. */

@@ -139,8 +139,8 @@ namespace sulcus
                  polygon_name(k) + " refers to vertex "
                    + std::to_string(v + index_base) + ", but the file has "
                    + std::to_string(result.vertices.size())
-                   + " vertices (indices start at "
-                   + std::to_string(index_base) + ")");
+                   + " vertices (indices start at " + std::to_string(index_base)
+                   + ")");
           t[i] = static_cast<unsigned int>(v);
         }
         result.tetrahedra.push_back(t);

@@ -100,11 +100,11 @@ namespace sulcus
 
       /** A section that ends before the records its count announced. */
       void
-      check_not_ended(Tokenizer         &in,
-                      const char        *section,
-                      const std::size_t  announced,
-                      const std::size_t  read,
-                      const char        *what)
+      check_not_ended(Tokenizer        &in,
+                      const char       *section,
+                      const std::size_t announced,
+                      const std::size_t read,
+                      const char       *what)
       {
         const Token next = in.peek();
         if (!next.empty() && *next.begin == '$')
@@ -145,9 +145,9 @@ namespace sulcus
                      [&](const std::size_t i)
                      {
                        check_not_ended(in, "$Elements", n, i, "elements");
-                       const unsigned int line = in.line_of_next();
-                       const long long element = in.integer("an element tag");
-                       const long long type = in.integer_on_line("a type");
+                       const unsigned int line   = in.line_of_next();
+                       const long long   element = in.integer("an element tag");
+                       const long long   type    = in.integer_on_line("a type");
                        const std::size_t n_tags
                          = in.count_on_line("the number of tags");
                        for (std::size_t k = 0; k < n_tags; ++k)
@@ -174,7 +174,8 @@ namespace sulcus
           {
             in.integer("an entity dimension");
             in.integer_on_line("an entity tag");
-            const bool parametric = in.integer_on_line("a parametric flag") != 0;
+            const bool parametric
+              = in.integer_on_line("a parametric flag") != 0;
             const std::size_t n = in.count_on_line("the number of nodes");
             std::vector<std::pair<long long, unsigned int>> block_tags;
             read_counted(in.file,
@@ -198,7 +199,10 @@ namespace sulcus
                            if (parametric)
                              in.skip_line();
                            out.add_vertex(x, y, z, line);
-                           tags.add(in.file, block_tags[k].first, index++, line);
+                           tags.add(in.file,
+                                    block_tags[k].first,
+                                    index++,
+                                    line);
                          });
           });
         if (index != n_nodes)
@@ -214,31 +218,29 @@ namespace sulcus
       {
         const std::size_t n_blocks = in.count("the number of entity blocks");
         in.skip_line(); // number of elements, min and max tag
-        read_counted(in.file,
-                     n_blocks,
-                     "element blocks",
-                     [&](std::size_t)
-                     {
-                       in.integer("an entity dimension");
-                       in.integer_on_line("an entity tag");
-                       const long long type = in.integer_on_line("a type");
-                       const std::size_t n
-                         = in.count_on_line("the number of elements");
-                       read_counted(in.file,
-                                    n,
-                                    "elements",
-                                    [&](std::size_t)
-                                    {
-                                      const unsigned int line
-                                        = in.line_of_next();
-                                      const long long element
-                                        = in.integer("an element tag");
-                                      if (type == gmsh_tetrahedron)
-                                        add_tetrahedron(
-                                          in, out, tags, element, line);
-                                      in.skip_line();
-                                    });
-                     });
+        read_counted(
+          in.file,
+          n_blocks,
+          "element blocks",
+          [&](std::size_t)
+          {
+            in.integer("an entity dimension");
+            in.integer_on_line("an entity tag");
+            const long long   type = in.integer_on_line("a type");
+            const std::size_t n    = in.count_on_line("the number of elements");
+            read_counted(in.file,
+                         n,
+                         "elements",
+                         [&](std::size_t)
+                         {
+                           const unsigned int line = in.line_of_next();
+                           const long long    element
+                             = in.integer("an element tag");
+                           if (type == gmsh_tetrahedron)
+                             add_tetrahedron(in, out, tags, element, line);
+                           in.skip_line();
+                         });
+          });
         expect_keyword(in, "$EndElements");
       }
 
@@ -262,31 +264,28 @@ namespace sulcus
                        in.skip_line();
                      });
         const std::size_t n_tets = in.count("the number of tetrahedra");
-        read_counted(file,
-                     n_tets,
-                     "tetrahedra",
-                     [&](const std::size_t k)
-                     {
-                       // "material v1 v2 v3 v4" (Netgen) or "v1 v2 v3 v4".
-                       const unsigned int     line = in.line_of_next();
-                       std::vector<long long> numbers;
-                       numbers.push_back(in.integer("a vertex number"));
-                       for (Token t = in.next_on_line(); !t.empty();
-                            t       = in.next_on_line())
-                         numbers.push_back(in.to_integer(t, "a vertex number"));
-                       if (numbers.size() != 4 && numbers.size() != 5)
-                         fail(file,
-                              line,
-                              "a tetrahedron line has "
-                                + std::to_string(numbers.size())
-                                + " numbers; expected 4 vertex numbers, "
-                                  "optionally after a material number");
-                       out.polygons.start(k + 1, line); // 1-based, as in the file
-                       for (std::size_t i = numbers.size() - 4;
-                            i < numbers.size();
-                            ++i)
-                         out.polygons.push(numbers[i] - 1);
-                     });
+        read_counted(
+          file,
+          n_tets,
+          "tetrahedra",
+          [&](const std::size_t k)
+          {
+            // "material v1 v2 v3 v4" (Netgen) or "v1 v2 v3 v4".
+            const unsigned int     line = in.line_of_next();
+            std::vector<long long> numbers;
+            numbers.push_back(in.integer("a vertex number"));
+            for (Token t = in.next_on_line(); !t.empty(); t = in.next_on_line())
+              numbers.push_back(in.to_integer(t, "a vertex number"));
+            if (numbers.size() != 4 && numbers.size() != 5)
+              fail(file,
+                   line,
+                   "a tetrahedron line has " + std::to_string(numbers.size())
+                     + " numbers; expected 4 vertex numbers, "
+                       "optionally after a material number");
+            out.polygons.start(k + 1, line); // 1-based, as in the file
+            for (std::size_t i = numbers.size() - 4; i < numbers.size(); ++i)
+              out.polygons.push(numbers[i] - 1);
+          });
         // The boundary triangles that may follow are not needed.
         return out.finish_tetrahedra();
       }
@@ -305,19 +304,19 @@ namespace sulcus
                "MeshVersionFormatted " + version.str()
                  + " is not supported (1 or 2)");
         // Widths of the sections we skip: numbers per record.
-        static const std::pair<const char *, unsigned int> skipped[] = {
-          {"Edges", 3},
-          {"Triangles", 4},
-          {"Quadrilaterals", 5},
-          {"Hexahedra", 9},
-          {"Corners", 1},
-          {"RequiredVertices", 1},
-          {"RequiredEdges", 1},
-          {"Ridges", 1},
-          {"Normals", 3},
-          {"Tangents", 3},
-          {"NormalAtVertices", 2},
-          {"TangentAtEdges", 3}};
+        static const std::pair<const char *, unsigned int> skipped[]
+          = {{"Edges", 3},
+             {"Triangles", 4},
+             {"Quadrilaterals", 5},
+             {"Hexahedra", 9},
+             {"Corners", 1},
+             {"RequiredVertices", 1},
+             {"RequiredEdges", 1},
+             {"Ridges", 1},
+             {"Normals", 3},
+             {"Tangents", 3},
+             {"NormalAtVertices", 2},
+             {"TangentAtEdges", 3}};
         bool seen_dimension = false;
         for (Token key = in.next(); !key.empty() && !key.is("End");
              key       = in.next())
@@ -357,7 +356,8 @@ namespace sulcus
                          [&](const std::size_t k)
                          {
                            const unsigned int line = in.line_of_next();
-                           out.polygons.start(k + 1, line); // 1-based, as in the file
+                           out.polygons.start(k + 1,
+                                              line); // 1-based, as in the file
                            out.polygons.push(in.integer("a vertex number") - 1);
                            for (unsigned int i = 1; i < 4; ++i)
                              out.polygons.push(
@@ -372,9 +372,7 @@ namespace sulcus
               if (key.is(name))
                 width = w;
             if (width == 0)
-              fail(file,
-                   key.line,
-                   "unknown Medit section " + quoted(key));
+              fail(file, key.line, "unknown Medit section " + quoted(key));
             const std::size_t n = in.count("the number of records");
             read_counted(file,
                          n * width,
@@ -447,7 +445,7 @@ namespace sulcus
     TetMesh
     read_medit_or_netgen(const std::string &file, const std::string &text)
     {
-      Tokenizer in(file, text.data(), text.data() + text.size(), 1, true);
+      Tokenizer   in(file, text.data(), text.data() + text.size(), 1, true);
       const Token first = in.next_word();
       if (first.is("MeshVersionFormatted"))
         return read_medit(file, text);

@@ -164,8 +164,8 @@ namespace sulcus
         fail(file,
              dataset_key.line,
              "expected DATASET, found " + quoted(dataset_key));
-      const Token dataset      = in.next_word();
-      unstructured      = dataset.is("UNSTRUCTURED_GRID");
+      const Token dataset = in.next_word();
+      unstructured        = dataset.is("UNSTRUCTURED_GRID");
       if (!unstructured && !dataset.is("POLYDATA"))
         fail(file,
              dataset.line,
