@@ -64,7 +64,7 @@ namespace sulcus
     std::vector<Point<3>>                vertices;
     std::vector<CellData<3>>             cells;
     std::vector<std::array<Point<3>, 3>> surface;
-    /** For a half brain: the plane axis = position, else position NaN. */
+    /** For a half brain: its symmetry plane x_axis = position. */
     unsigned int symmetry_axis     = 0;
     double       symmetry_position = 0.;
     bool         has_symmetry      = false;
