@@ -93,10 +93,10 @@ namespace sulcus
 
     /**
      * Scale by the unit factor, centre on the bounding box and divide by
-     * the half extent along the normalisation axis; returns the length that
-     * became 1.
+     * the half extent along the normalisation axis (reported: the length
+     * that became 1).
      */
-    double
+    void
     normalise(std::vector<Point<3>>      &points,
               const MeshImportParameters &prm,
               std::vector<std::string>   &report)
@@ -118,7 +118,6 @@ namespace sulcus
                        + format(hi[1] - lo[1]) + " x " + format(hi[2] - lo[2])
                        + (prm.centre ? ", centred" : "") + ", length unit "
                        + format(length, 6));
-      return length;
     }
 
     /**
@@ -418,14 +417,14 @@ namespace sulcus
                        + " tetrahedra");
       if (orient_tetrahedra(tets, prm.file))
         report.push_back("all tetrahedra were negatively oriented: flipped");
-      result.length_unit = normalise(tets.vertices, prm, report);
-      result.surface     = boundary_triangles(tets);
+      normalise(tets.vertices, prm, report);
+      result.surface = boundary_triangles(tets);
     }
     else
     {
       ClosedSurface surface = checked_surface(prm);
       report.insert(report.end(), surface.report.begin(), surface.report.end());
-      result.length_unit = normalise(surface.vertices, prm, report);
+      normalise(surface.vertices, prm, report);
 
       TetMesherSizes sizes;
       sizes.surface                   = prm.surface_cell_size;
@@ -528,13 +527,9 @@ namespace sulcus
       = Utilities::MPI::broadcast(comm,
                                   std::make_tuple(mesh.has_symmetry,
                                                   mesh.symmetry_axis,
-                                                  mesh.symmetry_position,
-                                                  mesh.length_unit),
+                                                  mesh.symmetry_position),
                                   0);
-    std::tie(mesh.has_symmetry,
-             mesh.symmetry_axis,
-             mesh.symmetry_position,
-             mesh.length_unit)
+    std::tie(mesh.has_symmetry, mesh.symmetry_axis, mesh.symmetry_position)
       = plane;
     if (root)
       return mesh;

@@ -63,6 +63,51 @@ namespace sulcus
         return "";
       return to_lower(filename.substr(dot));
     }
+
+    /**
+     * Read @p filename with the reader its extension picks from @p readers;
+     * @p kind ("surface", "volume mesh") names the format in messages. The
+     * errors every format shares are raised here: no or an unknown
+     * extension, an unreadable or empty file, a file that ends early.
+     */
+    template <typename Mesh, std::size_t N>
+    Mesh
+    read_by_extension(
+      const std::string &filename,
+      const std::pair<const char *,
+                      Mesh (*)(const std::string &, const std::string &)> (
+        &readers)[N],
+      const std::string &kind)
+    {
+      const std::string ext = extension(filename);
+      Mesh (*reader)(const std::string &, const std::string &) = nullptr;
+      std::string known;
+      for (const auto &r : readers)
+      {
+        known += std::string(known.empty() ? "" : " ") + r.first;
+        if (ext == r.first)
+          reader = r.second;
+      }
+      if (reader == nullptr)
+        fail(filename,
+             0,
+             (ext.empty() ? "the file name has no extension, so the " + kind
+                              + " format is unknown"
+                          : "unknown " + kind + " format '" + ext + "'")
+               + " (known: " + known + ")");
+
+      const std::string text = read_whole_file(filename);
+      if (text.empty())
+        fail(filename, 0, "the file is empty");
+      try
+      {
+        return reader(filename, text);
+      }
+      catch (const Truncated &t)
+      {
+        fail(filename, t.line, "unexpected end of file");
+      }
+    }
   } // namespace
 
 
@@ -78,32 +123,7 @@ namespace sulcus
          {".obj", &surface_readers::read_obj},
          {".vtk", &surface_readers::read_vtk},
          {".vtu", &surface_readers::read_vtu}};
-
-    const std::string ext    = extension(filename);
-    Reader            reader = nullptr;
-    for (const auto &r : readers)
-      if (ext == r.first)
-        reader = r.second;
-    if (reader == nullptr)
-      fail(
-        filename,
-        0,
-        (ext.empty() ? std::string(
-           "the file name has no extension, so the surface format is unknown")
-                     : "unknown surface format '" + ext + "'")
-          + " (known: .off .ply .stl .obj .vtk .vtu)");
-
-    const std::string text = read_whole_file(filename);
-    if (text.empty())
-      fail(filename, 0, "the file is empty");
-    try
-    {
-      return reader(filename, text);
-    }
-    catch (const Truncated &t)
-    {
-      fail(filename, t.line, "unexpected end of file");
-    }
+    return read_by_extension(filename, readers, "surface");
   }
 
 
@@ -144,26 +164,6 @@ namespace sulcus
          {".mesh", &surface_readers::read_medit_or_netgen},
          {".neu", &surface_readers::read_medit_or_netgen},
          {".vtk", &surface_readers::read_vtk_tets}};
-    const std::string ext    = extension(filename);
-    Reader            reader = nullptr;
-    for (const auto &r : readers)
-      if (ext == r.first)
-        reader = r.second;
-    if (reader == nullptr)
-      fail(filename,
-           0,
-           "unknown volume mesh format '" + ext
-             + "' (known: .msh .mesh .neu .vtk)");
-    const std::string text = read_whole_file(filename);
-    if (text.empty())
-      fail(filename, 0, "the file is empty");
-    try
-    {
-      return reader(filename, text);
-    }
-    catch (const Truncated &t)
-    {
-      fail(filename, t.line, "unexpected end of file");
-    }
+    return read_by_extension(filename, readers, "volume mesh");
   }
 } // namespace sulcus

@@ -68,8 +68,6 @@ namespace sulcus
     unsigned int symmetry_axis     = 0;
     double       symmetry_position = 0.;
     bool         has_symmetry      = false;
-    /** Length that became 1 (file units × unit scale). */
-    double length_unit = 1.;
     /** One line per step: what was read, checked, repaired, meshed. */
     std::vector<std::string> report;
   };
