@@ -9,10 +9,20 @@
 //  5. the disk map's linear algebra: the Beltrami solver's face matrix for
 //     the coefficient of a map equals the surface's cotangent Laplacian,
 //     a P1 map solves its own Beltrami system, and the CHOLMOD Dirichlet
-//     solver reproduces linear functions exactly.
+//     solver reproduces linear functions exactly;
+//  6. adaptive refinement: a linear field survives refine and coarsen with
+//     SolutionTransfer exactly (Q1, Q2, 2D, 3D, three vectors at once), and
+//     the strategy refines where any criterion asks and coarsens only where
+//     all allow it.
 
+#include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/geometry/scene.h>
@@ -21,6 +31,8 @@
 #include <sulcus/morph/fixed_pattern_solver.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/physics/neo_hookean_growth.h>
+#include <sulcus/refinement/refinement_strategy.h>
+#include <sulcus/refinement/solution_transfer.h>
 
 #include <random>
 
@@ -316,6 +328,116 @@ namespace
             << solver.n_free() << " free vertices, error < 1e-12: "
             << (error < 1e-12 ? "yes" : "NO") << std::endl;
   }
+
+
+  /** u(X) = A X + b, different per vector k. */
+  template <int dim>
+  class LinearField : public Function<dim>
+  {
+  public:
+    explicit LinearField(const unsigned int k)
+        : Function<dim>(dim)
+        , k(k)
+    {
+    }
+    double
+    value(const Point<dim> &p, const unsigned int c) const override
+    {
+      double v = 0.1 * (k + 1) + 0.05 * c;
+      for (unsigned int d = 0; d < dim; ++d)
+        v += (0.3 * (c + 1) - 0.2 * d + 0.1 * k) * p[d];
+      return v;
+    }
+
+  private:
+    unsigned int k;
+  };
+
+  template <int dim>
+  void
+  check_transfer(const unsigned int degree)
+  {
+    parallel::distributed::Triangulation<dim> tria(MPI_COMM_WORLD);
+    GridGenerator::hyper_cube(tria, -1., 1.);
+    tria.refine_global(2);
+    FESystem<dim>   fe(FE_Q<dim>(degree), dim);
+    DoFHandler<dim> dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    std::vector<TrilinosWrappers::MPI::Vector>   u(3);
+    std::vector<TrilinosWrappers::MPI::Vector *> pointers;
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      u[k].reinit(dof_handler.locally_owned_dofs(), MPI_COMM_WORLD);
+      VectorTools::interpolate(dof_handler, LinearField<dim>(k), u[k]);
+      pointers.push_back(&u[k]);
+    }
+    double error = 0.;
+    for (unsigned int cycle = 0; cycle < 3; ++cycle)
+    {
+      for (const auto &cell : tria.active_cell_iterators())
+      {
+        const double r = uniform(0., 1.);
+        if (r < 0.3)
+          cell->set_refine_flag();
+        else if (r > 0.6 && cell->level() > 1)
+          cell->set_coarsen_flag();
+      }
+      tria.prepare_coarsening_and_refinement();
+      refine_with_transfer<dim>(tria,
+                                dof_handler,
+                                pointers,
+                                [&]() { dof_handler.distribute_dofs(fe); });
+      for (unsigned int k = 0; k < 3; ++k)
+      {
+        TrilinosWrappers::MPI::Vector exact(dof_handler.locally_owned_dofs(),
+                                            MPI_COMM_WORLD);
+        VectorTools::interpolate(dof_handler, LinearField<dim>(k), exact);
+        exact -= u[k];
+        error = std::max(error, exact.linfty_norm());
+      }
+    }
+    deallog << dim << "D Q" << degree << ": linear field after 3 cycles of "
+            << "random refine and coarsen (" << tria.n_global_active_cells()
+            << " cells), max error < 1e-12: " << (error < 1e-12 ? "yes" : "NO")
+            << std::endl;
+  }
+
+  void
+  check_strategy()
+  {
+    parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
+    GridGenerator::hyper_cube(tria, -1., 1.);
+    tria.refine_global(3);
+    RefinementParameters prm;
+    prm.maximum_level = 5;
+    const RefinementStrategy<2> strategy(prm, 2);
+    using Demand = RefinementStrategy<2>::Demand;
+    // "left" asks for refinement at x < -0.5 and allows coarsening
+    // elsewhere; "anything" allows coarsening everywhere.
+    Demand left(tria.n_active_cells(), -1), anything(tria.n_active_cells(), -1);
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->center()[0] < -0.5)
+        left[cell->active_cell_index()] = 1;
+    strategy.mark(tria, {left, anything});
+    unsigned int refined = 0, coarsened = 0, wrong = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+    {
+      refined += cell->refine_flag_set() ? 1 : 0;
+      coarsened += cell->coarsen_flag_set() ? 1 : 0;
+      wrong += (cell->center()[0] < -0.5) != bool(cell->refine_flag_set());
+      wrong += cell->center()[0] < -0.5 && cell->coarsen_flag_set();
+    }
+    deallog << "strategy: refined where one criterion asks (" << refined
+            << " of 64 cells), coarsened where all allow (" << coarsened
+            << "), nowhere else: " << (wrong == 0 ? "yes" : "NO") << std::endl;
+    Demand keep(tria.n_active_cells(), 0);
+    strategy.mark(tria, {left, keep});
+    coarsened = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      coarsened += cell->coarsen_flag_set() ? 1 : 0;
+    deallog << "strategy: one criterion keeping a cell prevents coarsening: "
+            << (coarsened == 0 ? "yes" : "NO") << std::endl;
+  }
 } // namespace
 
 
@@ -332,4 +454,9 @@ main(int argc, char **argv)
   check_rate_schedule();
   check_distance();
   check_disk_map_algebra();
+  check_transfer<2>(1);
+  check_transfer<2>(2);
+  check_transfer<3>(1);
+  check_transfer<3>(2);
+  check_strategy();
 }

@@ -12,6 +12,7 @@
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/geometry/surface_snap.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -470,6 +471,33 @@ namespace sulcus
 
 
   template <int dim>
+  Point<dim>
+  Scene<dim>::pinned_vertex(const DoFHandler<dim> &dof_handler,
+                            const Point<dim>      &target) const
+  {
+    // The vertex chosen first is kept while it exists, so that adaptive
+    // refinement (which may create a vertex nearer to the target) does not
+    // move a point constraint onto a vertex that has already moved.
+    for (const auto &[aim, vertex] : pins)
+      if (aim.distance(target) <= 1e-12 * length_scale()
+          && nearest_vertex(dof_handler, vertex).distance(vertex)
+               <= 1e-12 * length_scale())
+        return vertex;
+    const Point<dim> vertex = nearest_vertex(dof_handler, target);
+    pins.erase(std::remove_if(pins.begin(),
+                              pins.end(),
+                              [&](const auto &pin) {
+                                return pin.first.distance(target)
+                                       <= 1e-12 * length_scale();
+                              }),
+               pins.end());
+    pins.emplace_back(target, vertex);
+    return vertex;
+  }
+
+
+
+  template <int dim>
   void
   Scene<dim>::add_displacement_constraints(
     const DoFHandler<dim>     &dof_handler,
@@ -482,20 +510,20 @@ namespace sulcus
       b[0] = 0.5 * prm.semi_axes[0];
       c[1] = 0.5 * prm.semi_axes[1];
       fix_vertex(dof_handler,
-                 nearest_vertex(dof_handler, Point<dim>()),
+                 pinned_vertex(dof_handler, Point<dim>()),
                  dim == 2 ? std::vector<unsigned int>{0, 1}
                           : std::vector<unsigned int>{0, 1, 2},
                  tol,
                  constraints);
       fix_vertex(dof_handler,
-                 nearest_vertex(dof_handler, b),
+                 pinned_vertex(dof_handler, b),
                  dim == 2 ? std::vector<unsigned int>{1}
                           : std::vector<unsigned int>{1, 2},
                  tol,
                  constraints);
       if (dim == 3)
         fix_vertex(dof_handler,
-                   nearest_vertex(dof_handler, c),
+                   pinned_vertex(dof_handler, c),
                    {dim - 1},
                    tol,
                    constraints);
@@ -531,12 +559,12 @@ namespace sulcus
         Point<dim> beside = origin;
         beside[b] += 0.5 * imported_half_extent[b];
         fix_vertex(dof_handler,
-                   nearest_vertex(dof_handler, origin),
+                   pinned_vertex(dof_handler, origin),
                    {b, c},
                    tol,
                    constraints);
         fix_vertex(dof_handler,
-                   nearest_vertex(dof_handler, beside),
+                   pinned_vertex(dof_handler, beside),
                    {c},
                    tol,
                    constraints);
@@ -546,17 +574,17 @@ namespace sulcus
       along_x[0] += 0.5 * imported_half_extent[0];
       along_y[1] += 0.5 * imported_half_extent[1];
       fix_vertex(dof_handler,
-                 nearest_vertex(dof_handler, origin),
+                 pinned_vertex(dof_handler, origin),
                  {0, 1, dim - 1},
                  tol,
                  constraints);
       fix_vertex(dof_handler,
-                 nearest_vertex(dof_handler, along_x),
+                 pinned_vertex(dof_handler, along_x),
                  {1, dim - 1},
                  tol,
                  constraints);
       fix_vertex(dof_handler,
-                 nearest_vertex(dof_handler, along_y),
+                 pinned_vertex(dof_handler, along_y),
                  {dim - 1},
                  tol,
                  constraints);

@@ -12,6 +12,8 @@
 #include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/output/deformed_surface.h>
 #include <sulcus/physics/neo_hookean_growth.h>
+#include <sulcus/refinement/refinement_indicators.h>
+#include <sulcus/refinement/solution_transfer.h>
 #include <sulcus/solver/growth_problem.h>
 
 #include <algorithm>
@@ -812,16 +814,230 @@ namespace sulcus
 
   template <int dim>
   void
+  GrowthProblem<dim>::rebuild_after_refinement()
+  {
+    scene.fit_to_surface(triangulation);
+    {
+      TimerOutput::Scope scope(timer, "distance to surface");
+      distance.reinit(triangulation, scene.outer_surface_ids());
+    }
+    setup_system();
+    compute_growth_points();
+  }
+
+
+
+  template <int dim>
+  bool
+  GrowthProblem<dim>::adapt_mesh(const double t, const bool initial)
+  {
+    using Demand       = typename RefinementStrategy<dim>::Demand;
+    const auto  &ap    = prm.adaptivity;
+    const double h     = prm.profile.thickness(t);
+    const auto   cells = triangulation.n_global_active_cells();
+    const auto   dofs  = dof_handler.n_dofs();
+
+    std::vector<Demand> demands;
+    {
+      TimerOutput::Scope scope(timer, "refinement indicators");
+      Vector<float>      nearest, depth;
+      layer_geometry(triangulation, distance, nearest, depth);
+      if (initial || ap.layer)
+      {
+        demands.push_back(
+          refinement->layer_demand(triangulation, nearest, depth, h));
+        // The initial mesh is what the user asked for: only add cells.
+        if (initial)
+          for (auto &d : demands.back())
+            d = std::max<signed char>(d, 0);
+      }
+      if (!initial)
+      {
+        ghosted = solution;
+        if (ap.sulcus)
+          demands.push_back(refinement->compression_demand(
+            triangulation,
+            elastic_compression(
+              mapping, dof_handler, ghosted, quadrature, growth_tensors),
+            nearest,
+            h));
+        if (ap.kelly)
+          demands.push_back(refinement->estimate_demand(
+            triangulation,
+            kelly_indicator(
+              mapping, dof_handler, ghosted, distance, prm.profile, h)));
+      }
+    }
+    // Refining a strongly distorted cell samples its displacement where the
+    // parent's quadrature did not look: det F may be <= 0 there (near a
+    // crease). Such cells stay as they are.
+    const QIterated<dim> child_points(QGauss<1>(prm.degree + 1), 2);
+    FEValues<dim>        children(mapping, fe, child_points, update_gradients);
+    std::vector<Tensor<2, dim>>      child_grads(child_points.size());
+    const FEValuesExtractors::Vector disp(0);
+    const auto                       may_refine
+      = [&](const typename Triangulation<dim>::cell_iterator &cell)
+    {
+      children.reinit(typename DoFHandler<dim>::active_cell_iterator(
+        &triangulation, cell->level(), cell->index(), &dof_handler));
+      children[disp].get_function_gradients(ghosted, child_grads);
+      for (const auto &grad : child_grads)
+      {
+        Tensor<2, dim> F = grad;
+        for (unsigned int d = 0; d < dim; ++d)
+          F[d][d] += 1.;
+        if (!(determinant(F) > 0.))
+          return false;
+      }
+      return true;
+    };
+    // Coarsening must not change the field materially: the children's
+    // nodal values may differ from what the parent can represent by at most
+    // 1% of the parent's size (else the hanging nodes of a fine neighbour
+    // move too, which inverts cells near a crease), and the parent's
+    // interpolant must not be inverted at its quadrature points.
+    FEValues<dim>      parent_values(mapping, fe, quadrature, update_gradients);
+    const unsigned int nd = fe.n_dofs_per_cell();
+    Vector<double>     parent_dofs(nd), child_dofs(nd), prolonged(nd);
+    const auto         may_coarsen
+      = [&](const typename Triangulation<dim>::cell_iterator &parent)
+    {
+      const typename DoFHandler<dim>::cell_iterator dof_parent(&triangulation,
+                                                               parent->level(),
+                                                               parent->index(),
+                                                               &dof_handler);
+      dof_parent->get_interpolated_dof_values(ghosted, parent_dofs);
+      const double tolerance = 0.01 * parent->diameter();
+      for (unsigned int c = 0; c < parent->n_children(); ++c)
+      {
+        dof_parent->child(c)->get_dof_values(ghosted, child_dofs);
+        fe.get_prolongation_matrix(c).vmult(prolonged, parent_dofs);
+        prolonged -= child_dofs;
+        if (!(prolonged.linfty_norm() <= tolerance))
+          return false;
+      }
+      parent_values.reinit(parent);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+      {
+        Tensor<2, dim> F = unit_symmetric_tensor<dim>();
+        for (unsigned int i = 0; i < nd; ++i)
+          F[fe.system_to_component_index(i).first]
+            += parent_dofs[i] * parent_values.shape_grad(i, q);
+        if (!(determinant(F) > 0.))
+          return false;
+      }
+      return true;
+    };
+    using Veto = typename RefinementStrategy<dim>::Veto;
+    if (refinement->mark(triangulation,
+                         demands,
+                         initial ? Veto() : Veto(may_refine),
+                         initial ? Veto() : Veto(may_coarsen))
+        == 0)
+      return false;
+
+    {
+      TimerOutput::Scope scope(timer, "adapt mesh");
+      refine_with_transfer(triangulation,
+                           dof_handler,
+                           {&solution, &old_solution, &older_solution},
+                           [this]() { rebuild_after_refinement(); });
+      for (auto *v : {&solution, &old_solution, &older_solution})
+        constraints.distribute(*v);
+    }
+    set_time(t);
+
+    // The transferred state on the new mesh, then the same t re-solved from
+    // it: the two energy changes are the interpolation error and what the
+    // new cells resolve (DESIGN.md: no jump beyond the discretisation
+    // error).
+    const double   before      = last_energy;
+    const Assembly transferred = assemble(solution, false);
+    double         after       = transferred.energy;
+    unsigned int   newton      = 0;
+    if (!initial)
+    {
+      old_solution         = solution;
+      ghosted_old          = old_solution;
+      const NewtonResult r = solve_step(t);
+      newton               = r.iterations;
+      if (r.converged)
+        after = last_energy;
+      else
+      {
+        solution = old_solution;
+        pcout << "note: re-equilibration after adaptation at t = " << t
+              << " failed (" << r.failure
+              << "); growth continues from the transferred state" << std::endl;
+      }
+    }
+    last_energy = after;
+
+    const double across
+      = min_cells_across(triangulation, distance, h, ap.layer_depth * h);
+    const auto relative = [&](const double e)
+    { return std::abs(before) > 0. ? (e - before) / std::abs(before) : 0.; };
+    std::ostringstream line;
+    line << "adapt at t=" << std::setprecision(4) << t << ": cells " << cells
+         << " -> " << triangulation.n_global_active_cells() << ", dofs " << dofs
+         << " -> " << dof_handler.n_dofs() << ", cells across h "
+         << std::setprecision(3) << across;
+    if (!initial)
+      line << ", energy " << std::setprecision(8) << before << " -> "
+           << transferred.energy << " (transfer, " << std::setprecision(2)
+           << relative(transferred.energy) << ") -> " << std::setprecision(8)
+           << after << " (re-equilibrated, " << std::setprecision(2)
+           << relative(after) << ", newton " << newton << ")";
+    pcout << line.str() << std::endl;
+    if (adaptation_log.is_open())
+      adaptation_log << std::setprecision(10) << t << ',' << cells << ','
+                     << triangulation.n_global_active_cells() << ',' << dofs
+                     << ',' << dof_handler.n_dofs() << ',' << before << ','
+                     << transferred.energy << ',' << after << ',' << newton
+                     << ',' << across << std::endl;
+    return true;
+  }
+
+
+
+  template <int dim>
+  void
+  GrowthProblem<dim>::adapt_initial_mesh()
+  {
+    const auto        &ap    = prm.adaptivity;
+    const int          level = ap.minimum_level;
+    const unsigned int min   = level < 0 ? prm.scene.global_refinements : level;
+    refinement = std::make_unique<RefinementStrategy<dim>>(ap, min);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      adaptation_log.open(output_dir + "/adaptation.csv");
+      adaptation_log << "t,cells_before,cells_after,dofs_before,dofs_after,"
+                        "energy_before,energy_transferred,energy_equilibrated,"
+                        "newton_iterations,min_cells_across_h"
+                     << std::endl;
+    }
+    if (ap.adapt_initial_mesh)
+      for (unsigned int k = 0; k <= ap.maximum_level && adapt_mesh(0., true);
+           ++k)
+        ;
+  }
+
+
+
+  template <int dim>
+  void
   GrowthProblem<dim>::write_mesh()
   {
     start = std::chrono::steady_clock::now();
     make_mesh();
     setup_system();
     compute_growth_points();
+    set_time(0.);
+    if (prm.adaptivity.enabled)
+      adapt_initial_mesh();
     pcout << "sulcus: mesh of " << triangulation.n_global_active_cells()
           << " cells, " << dof_handler.n_dofs() << " dofs, built in "
           << std::setprecision(3) << wall_time() << " s" << std::endl;
-    set_time(0.);
     write_output(0., true);
   }
 
@@ -835,6 +1051,9 @@ namespace sulcus
     make_mesh();
     setup_system();
     compute_growth_points();
+    set_time(0.);
+    if (prm.adaptivity.enabled)
+      adapt_initial_mesh();
     statistics.open(output_dir + "/statistics.csv",
                     Utilities::MPI::this_mpi_process(comm) == 0);
 
@@ -847,8 +1066,7 @@ namespace sulcus
                                                                 : "ratio")
           << std::endl;
 
-    double t = 0.;
-    set_time(0.);
+    double         t       = 0.;
     const Assembly initial = assemble(solution, false);
     last_energy            = initial.energy;
     last_min_J             = initial.min_J;
@@ -891,6 +1109,20 @@ namespace sulcus
         }
         if (r.iterations <= prm.steps.easy_newton)
           dt = std::min(dt * prm.steps.growth_factor, prm.steps.maximum_step);
+        // Short steps or cut-backs mean the state is snapping from one
+        // branch to another: a mesh change there would perturb the path
+        // (and the transfer of a crease may invert cells), so adaptation
+        // waits until the steps are long again.
+        if (prm.adaptivity.enabled)
+          ++steps_since_adaptation;
+        const bool snapping
+          = cutbacks > 0 || dt_older < 0.1 * prm.steps.maximum_step;
+        if (!last && prm.adaptivity.enabled
+            && steps_since_adaptation >= prm.adaptivity.interval && !snapping)
+        {
+          adapt_mesh(t, false);
+          steps_since_adaptation = 0;
+        }
         cutbacks             = 0;
         consecutive_cutbacks = 0;
       }

@@ -31,6 +31,7 @@ namespace sulcus
     StepParameters::declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
+    RefinementParameters::declare_parameters(prm);
   }
 
 
@@ -50,5 +51,6 @@ namespace sulcus
     steps.parse_parameters(prm);
     linear.parse_parameters(prm);
     output.parse_parameters(prm);
+    adaptivity.parse_parameters(prm);
   }
 } // namespace sulcus

@@ -21,6 +21,7 @@ namespace sulcus
 
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sulcus
@@ -178,7 +179,17 @@ namespace sulcus
     void
     create_imported_mesh(parallel::distributed::Triangulation<dim> &tria) const;
 
+    /**
+     * The mesh vertex nearest to @p target the first time it is asked for
+     * (and again only once that vertex has gone).
+     */
+    Point<dim>
+    pinned_vertex(const DoFHandler<dim> &dof_handler,
+                  const Point<dim>      &target) const;
+
     SceneParameters prm;
+    /** Targets of the point constraints and the vertices chosen for them. */
+    mutable std::vector<std::pair<Point<dim>, Point<dim>>> pins;
     /** Filled by create_coarse_mesh() for an imported mesh. */
     mutable std::vector<std::string>           report;
     mutable bool                               has_symmetry      = false;

@@ -16,11 +16,13 @@
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/output/statistics.h>
 #include <sulcus/physics/growth_law.h>
+#include <sulcus/refinement/refinement_strategy.h>
 #include <sulcus/solver/linear_solver.h>
 #include <sulcus/solver/manufactured_solution.h>
 #include <sulcus/solver/problem_parameters.h>
 
 #include <chrono>
+#include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -117,6 +119,30 @@ namespace sulcus
     void
     print_progress(double t) const;
 
+    /**
+     * Adapt the mesh at time @p t (RefinementParameters): mark cells by the
+     * selected criteria, carry solution and history over, rebuild, and
+     * re-equilibrate at the same t, reporting the energy before, after the
+     * transfer and after re-equilibration (adaptation.csv). With
+     * @p initial only the layer criterion for h(0) refines, nothing is
+     * coarsened and nothing needs solving (u = 0). Returns whether the mesh
+     * changed.
+     */
+    bool
+    adapt_mesh(double t, bool initial);
+
+    /**
+     * After the mesh changed: fit the boundary to an imported surface,
+     * recompute the distance to the surface, the system and d, N at the
+     * new quadrature points.
+     */
+    void
+    rebuild_after_refinement();
+
+    /** Refine with the layer criterion for h(0) until it holds. */
+    void
+    adapt_initial_mesh();
+
     /** Impose the manufactured displacement at time t on the boundary. */
     void
     apply_manufactured_boundary_values(double t);
@@ -165,6 +191,9 @@ namespace sulcus
     TrilinosWrappers::MPI::Vector             ghosted;
     TrilinosWrappers::MPI::Vector             ghosted_old;
     std::unique_ptr<LinearSolver<dim>>        linear_solver;
+    std::unique_ptr<RefinementStrategy<dim>>  refinement;
+    /** One row per adaptation (rank 0 only). */
+    std::ofstream adaptation_log;
 
     SurfaceDistance<dim>          distance;
     std::vector<GrowthPoint<dim>> growth_points;
@@ -173,20 +202,21 @@ namespace sulcus
     /** Growth tensor at the quadrature points for the current time. */
     std::vector<GrowthTensor<dim>> growth_tensors;
 
-    double       dt                 = 0.;
-    double       dt_older           = 0.;
-    unsigned int step               = 0;
-    unsigned int cutbacks           = 0;
-    unsigned int last_newton        = 0;
-    unsigned int last_linear        = 0;
-    double       dissipated_energy  = 0.;
-    double       last_energy        = 0.;
-    double       last_min_J         = 1.;
-    double       last_gi            = 1.;
-    int          first_contact_step = -1;
-    double       first_contact_t    = -1.;
-    unsigned int output_counter     = 0;
-    double       next_output_time   = 0.;
+    double       dt                     = 0.;
+    double       dt_older               = 0.;
+    unsigned int step                   = 0;
+    unsigned int cutbacks               = 0;
+    unsigned int steps_since_adaptation = 0;
+    unsigned int last_newton            = 0;
+    unsigned int last_linear            = 0;
+    double       dissipated_energy      = 0.;
+    double       last_energy            = 0.;
+    double       last_min_J             = 1.;
+    double       last_gi                = 1.;
+    int          first_contact_step     = -1;
+    double       first_contact_t        = -1.;
+    unsigned int output_counter         = 0;
+    double       next_output_time       = 0.;
 
     std::vector<std::pair<double, std::string>> pvd_records;
     Statistics                                  statistics;

@@ -5,6 +5,7 @@
 
 #include <sulcus/geometry/scene.h>
 #include <sulcus/physics/cortical_profile.h>
+#include <sulcus/refinement/refinement_parameters.h>
 #include <sulcus/solver/solver_parameters.h>
 
 #include <string>
@@ -38,6 +39,7 @@ namespace sulcus
     StepParameters         steps;
     LinearSolverParameters linear;
     OutputParameters       output;
+    RefinementParameters   adaptivity;
   };
 } // namespace sulcus
 
