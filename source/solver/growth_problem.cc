@@ -1016,10 +1016,21 @@ namespace sulcus
                         "newton_iterations,min_cells_across_h"
                      << std::endl;
     }
-    if (ap.adapt_initial_mesh)
-      for (unsigned int k = 0; k <= ap.maximum_level && adapt_mesh(0., true);
-           ++k)
-        ;
+    if (!ap.adapt_initial_mesh)
+      return;
+    for (unsigned int k = 0; k <= ap.maximum_level && adapt_mesh(0., true); ++k)
+      ;
+    if (ap.layer)
+    {
+      const double h = prm.profile.thickness(0.);
+      const double across
+        = min_cells_across(triangulation, distance, h, ap.layer_depth * h);
+      if (across < ap.cells_across)
+        pcout << "note: the maximum level " << ap.maximum_level
+              << " stops the layer criterion at " << std::setprecision(3)
+              << across << " cells across h(0) instead of " << ap.cells_across
+              << std::endl;
+    }
   }
 
 
