@@ -21,8 +21,10 @@ work=${WORK:-$here/runs_3d}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$work"
 
-# name global cortex adaptive cells_across (N)
-cases="G1C2 1 2 0 0
+# name global cortex adaptive cells_across (N); G4C0, G5C0 are uniform
+cases="G4C0 4 0 0 0
+G5C0 5 0 0 0
+G1C2 1 2 0 0
 G2C2 2 2 0 0
 G2C3 2 3 0 0
 N1.5 1 0 1 1.5
@@ -32,6 +34,8 @@ reference=${REFERENCE:-N6}
 
 echo "$cases" | while read -r name global cortex adaptive across; do
   dir="$work/$name"
+  # KEEP=1 reruns only the cases without results.
+  [ "${KEEP:-0}" = 1 ] && [ -f "$dir/out/statistics.csv" ] && continue
   rm -rf "$dir" && mkdir -p "$dir"
   sed -e "s/set Global refinements *= *[0-9]*/set Global refinements = $global/" \
       -e "s/set Cortex refinements *= *[0-9]*/set Cortex refinements = $cortex/" \
@@ -55,7 +59,7 @@ subsection Adaptive refinement
 end
 PRM
   start=$(date +%s.%N)
-  mpirun -np 2 --oversubscribe "$build/sulcus" --output-dir "$dir/out" "$dir/case.prm" > "$dir/log" 2>&1 ||
+  mpirun -np 2 --oversubscribe "$build/sulcus" --output-dir "$dir/out" "$dir/case.prm" < /dev/null > "$dir/log" 2>&1 ||
     { echo "$name failed:"; tail -n 3 "$dir/log"; }
   stop=$(date +%s.%N)
   awk -v a="$start" -v b="$stop" 'BEGIN {print b - a}' > "$dir/wall"
