@@ -4,6 +4,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/error_estimator.h>
 
+#include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/refinement/refinement_indicators.h>
 
 #include <algorithm>
@@ -98,9 +99,7 @@ namespace sulcus
         double largest = 0.;
         for (unsigned int q = 0; q < nq; ++q)
         {
-          Tensor<2, dim> F = grads[q];
-          for (unsigned int d = 0; d < dim; ++d)
-            F[d][d] += 1.;
+          const Tensor<2, dim> F = deformation_gradient(grads[q]);
           const Tensor<2, dim> Fe
             = F * growth[cell->active_cell_index() * nq + q].inverse();
           const auto lambda

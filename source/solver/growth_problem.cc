@@ -287,10 +287,8 @@ namespace sulcus
       cell_rhs    = 0.;
       for (unsigned int q = 0; q < nq && result.valid; ++q)
       {
-        Tensor<2, dim> F = grads[q];
-        for (unsigned int d = 0; d < dim; ++d)
-          F[d][d] += 1.;
-        result.min_J    = std::min(result.min_J, determinant(F));
+        const Tensor<2, dim> F = deformation_gradient(grads[q]);
+        result.min_J           = std::min(result.min_J, determinant(F));
         const auto  &gp = growth_points[cell->active_cell_index() * nq + q];
         const double mu = prm.profile.shear_modulus(gp.distance, h);
         if (!NeoHookeanGrowth<dim>::evaluate(
@@ -572,9 +570,7 @@ namespace sulcus
         }
         for (unsigned int q = 0; q < quadrature.size(); ++q)
         {
-          Tensor<2, dim> F = grads[q];
-          for (unsigned int d = 0; d < dim; ++d)
-            F[d][d] += 1.;
+          const Tensor<2, dim> F = deformation_gradient(grads[q]);
           volume += determinant(F) * fe_values.JxW(q);
           if (viscous)
             dissipation
@@ -721,13 +717,11 @@ namespace sulcus
           fe_values[disp].get_function_gradients(ghosted, grads);
           for (unsigned int q = 0; q < nq; ++q)
           {
-            Tensor<2, dim> F = grads[q];
-            for (unsigned int k = 0; k < dim; ++k)
-              F[k][k] += 1.;
-            const auto  &gp   = growth_points[c * nq + q];
-            const double m    = prm.profile.shear_modulus(gp.distance, h);
-            const auto   G    = growth.growth_tensor(gp);
-            const double detF = determinant(F);
+            const Tensor<2, dim> F  = deformation_gradient(grads[q]);
+            const auto          &gp = growth_points[c * nq + q];
+            const double         m  = prm.profile.shear_modulus(gp.distance, h);
+            const auto           G  = growth.growth_tensor(gp);
+            const double         detF = determinant(F);
             J[c] += detF / nq;
             s[c] += G.stretch / nq;
             mu[c] += m / nq;
@@ -883,9 +877,7 @@ namespace sulcus
       children[disp].get_function_gradients(ghosted, child_grads);
       for (const auto &grad : child_grads)
       {
-        Tensor<2, dim> F = grad;
-        for (unsigned int d = 0; d < dim; ++d)
-          F[d][d] += 1.;
+        const Tensor<2, dim> F = deformation_gradient(grad);
         if (!(determinant(F) > 0.))
           return false;
       }

@@ -153,9 +153,7 @@ namespace sulcus
   {
     const auto stress = [&](const Point<dim> &x)
     {
-      Tensor<2, dim> F = displacement_gradient(x);
-      for (unsigned int d = 0; d < dim; ++d)
-        F[d][d] += 1.;
+      const Tensor<2, dim>  F = deformation_gradient(displacement_gradient(x));
       MaterialResponse<dim> r;
       AssertThrow(NeoHookeanGrowth<dim>::evaluate(F, G, mu, kappa, false, r),
                   ExcMessage("the manufactured solution inverts the body"));

@@ -14,6 +14,17 @@ namespace sulcus
    * volume det G · W(A), the first Piola–Kirchhoff stress P and, if asked
    * for, the consistent tangent dP/dF.
    */
+  /** F = I + ∇u from the displacement gradient. */
+  template <int dim>
+  inline Tensor<2, dim>
+  deformation_gradient(const Tensor<2, dim> &displacement_gradient)
+  {
+    Tensor<2, dim> F = displacement_gradient;
+    for (unsigned int d = 0; d < dim; ++d)
+      F[d][d] += 1.;
+    return F;
+  }
+
   template <int dim>
   struct MaterialResponse
   {
