@@ -478,21 +478,18 @@ namespace sulcus
     // The vertex chosen first is kept while it exists, so that adaptive
     // refinement (which may create a vertex nearer to the target) does not
     // move a point constraint onto a vertex that has already moved.
-    for (const auto &[aim, vertex] : pins)
-      if (aim.distance(target) <= 1e-12 * length_scale()
-          && nearest_vertex(dof_handler, vertex).distance(vertex)
-               <= 1e-12 * length_scale())
-        return vertex;
-    const Point<dim> vertex = nearest_vertex(dof_handler, target);
-    pins.erase(std::remove_if(pins.begin(),
-                              pins.end(),
-                              [&](const auto &pin) {
-                                return pin.first.distance(target)
-                                       <= 1e-12 * length_scale();
-                              }),
-               pins.end());
-    pins.emplace_back(target, vertex);
-    return vertex;
+    const double tolerance = 1e-12 * length_scale();
+    auto         pin       = std::find_if(pins.begin(),
+                            pins.end(),
+                            [&](const auto &p)
+                            { return p.first.distance(target) <= tolerance; });
+    if (pin == pins.end())
+      pin = pins.insert(pins.end(),
+                        {target, nearest_vertex(dof_handler, target)});
+    else if (nearest_vertex(dof_handler, pin->second).distance(pin->second)
+             > tolerance)
+      pin->second = nearest_vertex(dof_handler, target);
+    return pin->second;
   }
 
 

@@ -1,7 +1,7 @@
+#include <deal.II/base/utilities.h>
+
 #include <sulcus/base/input_error.h>
 #include <sulcus/refinement/refinement_parameters.h>
-
-#include <sstream>
 
 namespace sulcus
 {
@@ -79,12 +79,9 @@ namespace sulcus
   {
     prm.enter_subsection("Adaptive refinement");
     enabled = prm.get_bool("Enable");
-    std::istringstream criteria(prm.get("Criteria"));
     layer = kelly = sulcus = false;
-    for (std::string word; std::getline(criteria, word, ',');)
+    for (const auto &word : Utilities::split_string_list(prm.get("Criteria")))
     {
-      word.erase(0, word.find_first_not_of(' '));
-      word.erase(word.find_last_not_of(' ') + 1);
       layer |= word == "layer";
       kelly |= word == "kelly";
       sulcus |= word == "sulcus";

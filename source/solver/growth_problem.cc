@@ -14,6 +14,7 @@
 #include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/refinement/refinement_indicators.h>
 #include <sulcus/refinement/solution_transfer.h>
+#include <sulcus/refinement/transfer_guard.h>
 #include <sulcus/solver/growth_problem.h>
 
 #include <algorithm>
@@ -835,7 +836,8 @@ namespace sulcus
     {
       TimerOutput::Scope scope(timer, "refinement indicators");
       Vector<float>      nearest, depth;
-      layer_geometry(triangulation, distance, nearest, depth);
+      if (initial || ap.layer || ap.sulcus)
+        layer_geometry(triangulation, distance, nearest, depth);
       if (initial || ap.layer)
       {
         demands.push_back(
@@ -862,64 +864,13 @@ namespace sulcus
               mapping, dof_handler, ghosted, distance, prm.profile, h)));
       }
     }
-    // Refining a strongly distorted cell samples its displacement where the
-    // parent's quadrature did not look: det F may be <= 0 there (near a
-    // crease). Such cells stay as they are.
-    const QIterated<dim> child_points(QGauss<1>(prm.degree + 1), 2);
-    FEValues<dim>        children(mapping, fe, child_points, update_gradients);
-    std::vector<Tensor<2, dim>>      child_grads(child_points.size());
-    const FEValuesExtractors::Vector disp(0);
-    const auto                       may_refine
-      = [&](const typename Triangulation<dim>::cell_iterator &cell)
-    {
-      children.reinit(typename DoFHandler<dim>::active_cell_iterator(
-        &triangulation, cell->level(), cell->index(), &dof_handler));
-      children[disp].get_function_gradients(ghosted, child_grads);
-      for (const auto &grad : child_grads)
-      {
-        const Tensor<2, dim> F = deformation_gradient(grad);
-        if (!(determinant(F) > 0.))
-          return false;
-      }
-      return true;
-    };
-    // Coarsening must not change the field materially: the children's
-    // nodal values may differ from what the parent can represent by at most
-    // 1% of the parent's size (else the hanging nodes of a fine neighbour
-    // move too, which inverts cells near a crease), and the parent's
-    // interpolant must not be inverted at its quadrature points.
-    FEValues<dim>      parent_values(mapping, fe, quadrature, update_gradients);
-    const unsigned int nd = fe.n_dofs_per_cell();
-    Vector<double>     parent_dofs(nd), child_dofs(nd), prolonged(nd);
-    const auto         may_coarsen
-      = [&](const typename Triangulation<dim>::cell_iterator &parent)
-    {
-      const typename DoFHandler<dim>::cell_iterator dof_parent(&triangulation,
-                                                               parent->level(),
-                                                               parent->index(),
-                                                               &dof_handler);
-      dof_parent->get_interpolated_dof_values(ghosted, parent_dofs);
-      const double tolerance = 0.01 * parent->diameter();
-      for (unsigned int c = 0; c < parent->n_children(); ++c)
-      {
-        dof_parent->child(c)->get_dof_values(ghosted, child_dofs);
-        fe.get_prolongation_matrix(c).vmult(prolonged, parent_dofs);
-        prolonged -= child_dofs;
-        if (!(prolonged.linfty_norm() <= tolerance))
-          return false;
-      }
-      parent_values.reinit(parent);
-      for (unsigned int q = 0; q < quadrature.size(); ++q)
-      {
-        Tensor<2, dim> F = unit_symmetric_tensor<dim>();
-        for (unsigned int i = 0; i < nd; ++i)
-          F[fe.system_to_component_index(i).first]
-            += parent_dofs[i] * parent_values.shape_grad(i, q);
-        if (!(determinant(F) > 0.))
-          return false;
-      }
-      return true;
-    };
+    // Cells and families whose transfer would invert the state are left
+    // as they are (TransferGuard).
+    TransferGuard<dim> guard(mapping, dof_handler, quadrature, ghosted);
+    const auto         may_refine
+      = [&guard](const auto &cell) { return guard.may_refine(cell); };
+    const auto may_coarsen
+      = [&guard](const auto &cell) { return guard.may_coarsen(cell); };
     using Veto = typename RefinementStrategy<dim>::Veto;
     if (refinement->mark(triangulation,
                          demands,
@@ -1029,7 +980,7 @@ namespace sulcus
 
   template <int dim>
   void
-  GrowthProblem<dim>::write_mesh()
+  GrowthProblem<dim>::build_initial_state()
   {
     start = std::chrono::steady_clock::now();
     make_mesh();
@@ -1038,6 +989,15 @@ namespace sulcus
     set_time(0.);
     if (prm.adaptivity.enabled)
       adapt_initial_mesh();
+  }
+
+
+
+  template <int dim>
+  void
+  GrowthProblem<dim>::write_mesh()
+  {
+    build_initial_state();
     pcout << "sulcus: mesh of " << triangulation.n_global_active_cells()
           << " cells, " << dof_handler.n_dofs() << " dofs, built in "
           << std::setprecision(3) << wall_time() << " s" << std::endl;
@@ -1050,13 +1010,7 @@ namespace sulcus
   std::string
   GrowthProblem<dim>::run()
   {
-    start = std::chrono::steady_clock::now();
-    make_mesh();
-    setup_system();
-    compute_growth_points();
-    set_time(0.);
-    if (prm.adaptivity.enabled)
-      adapt_initial_mesh();
+    build_initial_state();
     statistics.open(output_dir + "/statistics.csv",
                     Utilities::MPI::this_mpi_process(comm) == 0);
 

@@ -92,6 +92,13 @@ namespace sulcus
       std::string  failure;
     };
 
+    /**
+     * Start the clock, build and report the mesh, the system and d, N at
+     * the quadrature points for t = 0, and (if enabled) refine the initial
+     * mesh adaptively: what run() and write_mesh() share.
+     */
+    void
+    build_initial_state();
     void
     make_mesh();
     void
