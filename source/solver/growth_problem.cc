@@ -3,6 +3,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
@@ -196,6 +197,11 @@ namespace sulcus
                                     Utilities::MPI::this_mpi_process(comm));
     sparsity.compress();
     tangent.reinit(sparsity);
+    if (prm.newton.globalisation == NewtonParameters::Globalisation::energy)
+    {
+      mass.reinit(sparsity);
+      assemble_mass_matrix();
+    }
 
     for (auto *v : {&residual, &solution, &old_solution, &older_solution})
       v->reinit(owned_dofs, comm);
@@ -253,6 +259,7 @@ namespace sulcus
     UpdateFlags flags  = update_gradients | update_JxW_values;
     if (eta > 0. || forced)
       flags |= update_values;
+    const bool                       with_values = eta > 0. || forced;
     FEValues<dim>                    fe_values(mapping, fe, quadrature, flags);
     const unsigned int               n  = fe.n_dofs_per_cell();
     const unsigned int               nq = quadrature.size();
@@ -279,11 +286,10 @@ namespace sulcus
         continue;
       fe_values.reinit(cell);
       fe_values[disp].get_function_gradients(ghosted, grads);
-      if (eta > 0.)
-      {
+      if (with_values)
         fe_values[disp].get_function_values(ghosted, values);
+      if (eta > 0.)
         fe_values[disp].get_function_values(ghosted_old, old_values);
-      }
       cell_matrix = 0.;
       cell_rhs    = 0.;
       for (unsigned int q = 0; q < nq && result.valid; ++q)
@@ -305,6 +311,13 @@ namespace sulcus
         }
         const double JxW = fe_values.JxW(q);
         result.energy += response.energy * JxW;
+        result.potential += response.energy * JxW;
+        if (eta > 0.)
+          result.potential
+            += 0.5 * eta * (values[q] - old_values[q]).norm_square() * JxW;
+        if (forced)
+          result.potential -= body_forces[cell->active_cell_index() * nq + q]
+                              * values[q] * JxW;
         for (unsigned int i = 0; i < n; ++i)
         {
           grad_N[i] = fe_values.shape_grad_component(i, q, comp[i]);
@@ -350,9 +363,10 @@ namespace sulcus
     residual.compress(VectorOperation::add);
 
     // Every rank learns whether any rank met det A <= 0.
-    result.valid  = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
-    result.energy = Utilities::MPI::sum(result.energy, comm);
-    result.min_J  = Utilities::MPI::min(result.min_J, comm);
+    result.valid     = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
+    result.energy    = Utilities::MPI::sum(result.energy, comm);
+    result.potential = Utilities::MPI::sum(result.potential, comm);
+    result.min_J     = Utilities::MPI::min(result.min_J, comm);
     result.residual_norm
       = result.valid ? residual.l2_norm() : std::numeric_limits<double>::max();
     if (!std::isfinite(result.residual_norm))
@@ -486,6 +500,20 @@ namespace sulcus
           forcing,
           std::max(0.9 * std::pow(a.residual_norm / previous_norm, 2), 1e-10));
       previous_norm = a.residual_norm;
+      if (prm.newton.globalisation == NewtonParameters::Globalisation::energy)
+      {
+        const double norm0 = a.residual_norm;
+        result.failure     = energy_update(a, forcing, update, trial, result);
+        if (prm.newton.verbose)
+          pcout << "    newton " << it << ": |R| = " << norm0 << " -> "
+                << (result.failure.empty() ? a.residual_norm : -1.)
+                << " (shift " << newton_shift << ", tol " << tolerance << ")"
+                << std::endl;
+        if (!result.failure.empty())
+          return result;
+        result.iterations = it + 1;
+        continue;
+      }
       try
       {
         TimerOutput::Scope scope(timer, "linear solve");
@@ -535,6 +563,142 @@ namespace sulcus
       }
       result.iterations = it + 1;
     }
+  }
+
+
+
+  template <int dim>
+  std::string
+  GrowthProblem<dim>::energy_update(Assembly                      &a,
+                                    const double                   forcing,
+                                    TrilinosWrappers::MPI::Vector &update,
+                                    TrilinosWrappers::MPI::Vector &trial,
+                                    NewtonResult                  &result)
+  {
+    if (minimum_shift == 0.)
+    {
+      // λ is measured against the ratio of the diagonals of K and M, so
+      // that its range does not depend on units or mesh size.
+      double sums[2] = {0., 0.};
+      for (const auto i : owned_dofs)
+      {
+        sums[0] += std::abs(tangent.diag_element(i));
+        sums[1] += mass.diag_element(i);
+      }
+      Utilities::MPI::sum(sums, comm, sums);
+      minimum_shift = 1e-4 * sums[0] / sums[1];
+    }
+    double applied = 0.;
+    for (unsigned int attempt = 0; attempt <= prm.newton.max_shifts; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        // The last trial overwrote tangent and residual: back to `solution`.
+        a            = assemble(solution, true);
+        applied      = 0.;
+        newton_shift = std::max(10. * newton_shift, minimum_shift);
+      }
+      if (newton_shift > applied)
+      {
+        tangent.add(newton_shift - applied, mass);
+        applied = newton_shift;
+      }
+      double descent = -1.;
+      try
+      {
+        TimerOutput::Scope scope(timer, "linear solve");
+        update = 0.;
+        const auto r
+          = linear_solver->solve(tangent, update, residual, forcing, true);
+        result.linear_iterations += r.iterations;
+        constraints.distribute(update);
+        // u <- u - α du descends iff R·du > 0.
+        descent = residual * update;
+      }
+      catch (const SolverControl::NoConvergence &e)
+      {
+        // CG met negative curvature (or did not converge): raise the shift.
+        result.linear_iterations += e.last_step;
+      }
+      catch (const std::exception &)
+      {
+        // The direct solver found K singular: raise the shift.
+      }
+      if (!(descent > 0.))
+        continue;
+
+      const double pi0   = a.potential;
+      const double norm0 = a.residual_norm;
+      double       alpha = 1.;
+      for (unsigned int ls = 0; ls <= prm.newton.max_line_search; ++ls)
+      {
+        trial = solution;
+        trial.add(-alpha, update);
+        // A full unshifted step is usually accepted: assemble its tangent
+        // with it. Shifted steps are rejected often enough that the
+        // tangent is assembled only once one is accepted.
+        const bool     with_matrix = ls == 0 && newton_shift == 0.;
+        const Assembly b           = assemble(trial, with_matrix);
+        // Near convergence the decrease of Π is below its round-off; there
+        // the residual decides, as in the residual globalisation.
+        const double roundoff = 1e-12 * (std::abs(pi0) + std::abs(a.energy));
+        const bool   decrease = b.potential <= pi0 - 1e-4 * alpha * descent
+                              || (std::abs(b.potential - pi0) <= roundoff
+                                  && b.residual_norm < norm0);
+        if (b.valid && decrease)
+        {
+          solution = trial;
+          a        = with_matrix ? b : assemble(solution, true);
+          // A full step: the shift was not needed this time.
+          if (ls == 0)
+            newton_shift
+              = newton_shift / 10. < minimum_shift ? 0. : newton_shift / 10.;
+          return std::string();
+        }
+        alpha *= 0.5;
+      }
+    }
+    return "no descent of the incremental potential even with the tangent "
+           "shifted by "
+           + std::to_string(newton_shift)
+           + " M (det F <= 0 or an unstable "
+             "state)";
+  }
+
+
+
+  template <int dim>
+  void
+  GrowthProblem<dim>::assemble_mass_matrix()
+  {
+    mass = 0.;
+    FEValues<dim>                        fe_values(mapping,
+                            fe,
+                            quadrature,
+                            update_values | update_JxW_values);
+    const unsigned int                   n = fe.n_dofs_per_cell();
+    FullMatrix<double>                   cell_matrix(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        cell_matrix = 0.;
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int ci = fe.system_to_component_index(i).first;
+            for (unsigned int j = 0; j < n; ++j)
+              if (fe.system_to_component_index(j).first == ci)
+                cell_matrix(i, j) += fe_values.shape_value(i, q)
+                                     * fe_values.shape_value(j, q)
+                                     * fe_values.JxW(q);
+          }
+        cell->get_dof_indices(dofs);
+        constraints.distribute_local_to_global(cell_matrix, dofs, mass);
+      }
+    mass.compress(VectorOperation::add);
+    minimum_shift = 0.;
   }
 
 

@@ -111,7 +111,8 @@ namespace sulcus
   LinearSolver<dim>::solve(const TrilinosWrappers::SparseMatrix &matrix,
                            TrilinosWrappers::MPI::Vector        &x,
                            const TrilinosWrappers::MPI::Vector  &rhs,
-                           const double                          tolerance)
+                           const double                          tolerance,
+                           const bool                            definite)
   {
     Result     result;
     const bool direct = prm.type == LinearSolverParameters::Type::direct
@@ -135,6 +136,26 @@ namespace sulcus
     {
       SolverControl control(prm.max_iterations, target);
       SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+      // CG's step length α = r·z / p·Ap is negative exactly when p is a
+      // direction of negative curvature (the AMG preconditioner is SPD).
+      bool negative_curvature = false;
+      if (definite)
+      {
+        cg.connect_coefficients_slot(
+          [&](const double alpha, const double)
+          {
+            if (!(alpha > 0.))
+              negative_curvature = true;
+          });
+        cg.connect(
+          [&](const unsigned int,
+              const double,
+              const TrilinosWrappers::MPI::Vector &)
+          {
+            return negative_curvature ? SolverControl::failure
+                                      : SolverControl::success;
+          });
+      }
       try
       {
         x = 0.;
@@ -146,6 +167,8 @@ namespace sulcus
       catch (const SolverControl::NoConvergence &)
       {
         result.iterations = control.last_step();
+        if (definite)
+          throw;
       }
     }
     SolverControl control(prm.max_iterations, target);

@@ -40,6 +40,22 @@ namespace sulcus
                       Patterns::Bool(),
                       "Print |R| and the line-search step of every Newton "
                       "iteration.");
+    prm.declare_entry(
+      "Globalisation",
+      "residual",
+      Patterns::Selection("residual|energy"),
+      "residual: backtracking on |R|. energy: every step must decrease the "
+      "incremental potential E + η/(2Δt)|u - u_n|²; a direction that does "
+      "not descend is replaced by that of the shifted tangent K + λM "
+      "(λ raised tenfold until it descends, lowered after full steps). "
+      "The converged state is the same; the path through an instability "
+      "follows stable states.");
+    prm.declare_entry("Max shifts",
+                      "8",
+                      Patterns::Integer(1, 30),
+                      "With energy globalisation: tenfold raises of the "
+                      "tangent shift λ per iteration before the step is "
+                      "cut.");
     prm.leave_subsection();
   }
 
@@ -56,7 +72,15 @@ namespace sulcus
     max_line_search    = prm.get_integer("Max line search steps");
     extrapolate        = prm.get_bool("Extrapolate");
     verbose            = prm.get_bool("Verbose");
+    globalisation      = prm.get("Globalisation") == "energy"
+                           ? Globalisation::energy
+                           : Globalisation::residual;
+    max_shifts         = prm.get_integer("Max shifts");
     prm.leave_subsection();
+    if (globalisation == Globalisation::energy && !line_search)
+      throw InputError("Newton/Globalisation",
+                       "energy globalisation needs the line search "
+                       "(Line search = true)");
     if (absolute_tolerance == 0. && relative_tolerance == 0.)
       throw InputError("Newton/Relative residual tolerance",
                        "both residual tolerances are zero: Newton could "

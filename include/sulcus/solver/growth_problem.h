@@ -77,8 +77,10 @@ namespace sulcus
     /** Sums and extremes of one pass over the cells. */
     struct Assembly
     {
-      bool   valid         = true;
-      double energy        = 0.;
+      bool   valid  = true;
+      double energy = 0.;
+      /** E + η/(2Δt)|u - u_n|²_M - ∫ b·u: R is its gradient. */
+      double potential     = 0.;
       double min_J         = 1.;
       double residual_norm = 0.;
     };
@@ -116,6 +118,25 @@ namespace sulcus
 
     NewtonResult
     solve_step(double t);
+
+    /**
+     * One Newton update from the state @p a at `solution` by the energy
+     * globalisation (NewtonParameters::Globalisation): solve with the
+     * tangent shifted by λM where needed, accept the first update that
+     * keeps det F > 0 and decreases the incremental potential. On return
+     * @p a is the accepted state, with its tangent. Returns an empty string
+     * or why no update was found.
+     */
+    std::string
+    energy_update(Assembly                      &a,
+                  double                         forcing,
+                  TrilinosWrappers::MPI::Vector &update,
+                  TrilinosWrappers::MPI::Vector &trial,
+                  NewtonResult                  &result);
+
+    /** Assemble the mass matrix M of the tangent shift. */
+    void
+    assemble_mass_matrix();
 
     void
     postprocess_step(double t, unsigned int newton, unsigned int linear);
@@ -191,14 +212,16 @@ namespace sulcus
     IndexSet                                  relevant_dofs;
     AffineConstraints<double>                 constraints;
     TrilinosWrappers::SparseMatrix            tangent;
-    TrilinosWrappers::MPI::Vector             residual;
-    TrilinosWrappers::MPI::Vector             solution;
-    TrilinosWrappers::MPI::Vector             old_solution;
-    TrilinosWrappers::MPI::Vector             older_solution;
-    TrilinosWrappers::MPI::Vector             ghosted;
-    TrilinosWrappers::MPI::Vector             ghosted_old;
-    std::unique_ptr<LinearSolver<dim>>        linear_solver;
-    std::unique_ptr<RefinementStrategy<dim>>  refinement;
+    /** Mass matrix for the shift of the energy globalisation. */
+    TrilinosWrappers::SparseMatrix           mass;
+    TrilinosWrappers::MPI::Vector            residual;
+    TrilinosWrappers::MPI::Vector            solution;
+    TrilinosWrappers::MPI::Vector            old_solution;
+    TrilinosWrappers::MPI::Vector            older_solution;
+    TrilinosWrappers::MPI::Vector            ghosted;
+    TrilinosWrappers::MPI::Vector            ghosted_old;
+    std::unique_ptr<LinearSolver<dim>>       linear_solver;
+    std::unique_ptr<RefinementStrategy<dim>> refinement;
     /** One row per adaptation (rank 0 only). */
     std::ofstream adaptation_log;
 
@@ -217,13 +240,17 @@ namespace sulcus
     unsigned int last_newton            = 0;
     unsigned int last_linear            = 0;
     double       dissipated_energy      = 0.;
-    double       last_energy            = 0.;
-    double       last_min_J             = 1.;
-    double       last_gi                = 1.;
-    int          first_contact_step     = -1;
-    double       first_contact_t        = -1.;
-    unsigned int output_counter         = 0;
-    double       next_output_time       = 0.;
+    /** Current shift λ of the energy globalisation (kept across steps). */
+    double newton_shift = 0.;
+    /** Smallest nonzero λ: 1e-4 of the ratio of mean diagonals of K, M. */
+    double       minimum_shift      = 0.;
+    double       last_energy        = 0.;
+    double       last_min_J         = 1.;
+    double       last_gi            = 1.;
+    int          first_contact_step = -1;
+    double       first_contact_t    = -1.;
+    unsigned int output_counter     = 0;
+    double       next_output_time   = 0.;
 
     std::vector<std::pair<double, std::string>> pvd_records;
     Statistics                                  statistics;

@@ -50,13 +50,18 @@ namespace sulcus
     /**
      * Solve @p matrix x = @p rhs to the relative tolerance @p tolerance
      * (ignored by the direct solver). Throws SolverControl::NoConvergence
-     * if every method failed.
+     * if every method failed. With @p definite the caller wants a solution
+     * only if the matrix is positive definite (the energy globalisation
+     * shifts it otherwise): CG stops at the first direction of negative
+     * curvature it meets and there is no GMRES fallback, so an indefinite
+     * tangent costs a few iterations instead of two failed solves.
      */
     Result
     solve(const TrilinosWrappers::SparseMatrix &matrix,
           TrilinosWrappers::MPI::Vector        &x,
           const TrilinosWrappers::MPI::Vector  &rhs,
-          double                                tolerance);
+          double                                tolerance,
+          bool                                  definite = false);
 
   private:
     void

@@ -24,6 +24,26 @@ namespace sulcus
     unsigned int max_line_search    = 8;
     bool         extrapolate        = true;
     bool         verbose            = false;
+
+    /**
+     * How a Newton step is safeguarded. `residual`: backtracking on |R|.
+     * `energy`: the problem of each step is the minimisation of the
+     * incremental potential Π(u) = E(u) + η/(2Δt) |u - u_n|²_M, so the step
+     * must decrease Π (Armijo); a Newton direction that does not descend
+     * (an indefinite tangent past the instability) or whose line search
+     * fails is replaced by the solution of (K + λM) du = R with λ raised
+     * tenfold until it does — a shift that only changes the iteration,
+     * never the converged equilibrium. Residual backtracking can converge
+     * onto the unstable branch and so delay a snap; energy descent cannot.
+     */
+    enum class Globalisation
+    {
+      residual,
+      energy
+    };
+    Globalisation globalisation = Globalisation::residual;
+    /** Raises of λ per Newton iteration before the step is cut. */
+    unsigned int max_shifts = 8;
   };
 
   /** Adaptive steps in t with cut-back (DESIGN.md §4). */
