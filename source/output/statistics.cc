@@ -26,7 +26,8 @@ namespace sulcus
                                                    "dissipated_energy",
                                                    "self_intersections",
                                                    "displacement_l2_error",
-                                                   "displacement_h1_error"};
+                                                   "displacement_h1_error",
+                                                   "support_reaction"};
     return names;
   }
 

@@ -186,6 +186,15 @@ namespace sulcus
                                                constraints);
     constraints.close();
 
+    {
+      AffineConstraints<double> supports(relevant_dofs);
+      scene.add_displacement_constraints(dof_handler, supports);
+      support_dofs.clear();
+      for (const auto i : owned_dofs)
+        if (supports.is_constrained(i))
+          support_dofs.push_back(i);
+    }
+
     TrilinosWrappers::SparsityPattern sparsity(owned_dofs,
                                                owned_dofs,
                                                relevant_dofs,
@@ -352,6 +361,8 @@ namespace sulcus
       if (!result.valid)
         break;
       cell->get_dof_indices(dofs);
+      if (unconstrained_residual != nullptr)
+        unconstrained_residual->add(dofs, cell_rhs);
       if (with_matrix)
         constraints.distribute_local_to_global(
           cell_matrix, cell_rhs, dofs, tangent, residual);
@@ -361,6 +372,8 @@ namespace sulcus
     if (with_matrix)
       tangent.compress(VectorOperation::add);
     residual.compress(VectorOperation::add);
+    if (unconstrained_residual != nullptr)
+      unconstrained_residual->compress(VectorOperation::add);
 
     // Every rank learns whether any rank met det A <= 0.
     result.valid     = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
@@ -668,6 +681,23 @@ namespace sulcus
 
 
   template <int dim>
+  double
+  GrowthProblem<dim>::support_reaction()
+  {
+    TrilinosWrappers::MPI::Vector raw(owned_dofs, comm);
+    unconstrained_residual = &raw;
+    const Assembly a       = assemble(solution, false);
+    unconstrained_residual = nullptr;
+    double largest         = 0.;
+    if (a.valid)
+      for (const auto i : support_dofs)
+        largest = std::max(largest, std::abs(raw(i)));
+    return Utilities::MPI::max(largest, comm);
+  }
+
+
+
+  template <int dim>
   void
   GrowthProblem<dim>::assemble_mass_matrix()
   {
@@ -824,7 +854,8 @@ namespace sulcus
                         dissipated_energy,
                         double(contacts),
                         errors[0],
-                        errors[1]});
+                        errors[1],
+                        support_reaction()});
   }
 
 

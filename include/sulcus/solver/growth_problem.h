@@ -134,6 +134,18 @@ namespace sulcus
                   TrilinosWrappers::MPI::Vector &trial,
                   NewtonResult                  &result);
 
+    /**
+     * Largest nodal reaction |r_i| at the DoFs the scene constrains (the
+     * 3-2-1 point supports of a free body, a symmetry plane, a clamped
+     * base), from the residual assembled without constraints at the
+     * current state. A free body under self-equilibrated growth has
+     * statically determinate supports: its reactions must vanish to the
+     * Newton tolerance, which checks that they do not constrain the
+     * deformation.
+     */
+    double
+    support_reaction();
+
     /** Assemble the mass matrix M of the tangent shift. */
     void
     assemble_mass_matrix();
@@ -213,8 +225,15 @@ namespace sulcus
     AffineConstraints<double>                 constraints;
     TrilinosWrappers::SparseMatrix            tangent;
     /** Mass matrix for the shift of the energy globalisation. */
-    TrilinosWrappers::SparseMatrix           mass;
-    TrilinosWrappers::MPI::Vector            residual;
+    TrilinosWrappers::SparseMatrix mass;
+    TrilinosWrappers::MPI::Vector  residual;
+    /**
+     * The residual without constraints, assembled only while
+     * support_reaction() asks for it (null otherwise).
+     */
+    TrilinosWrappers::MPI::Vector *unconstrained_residual = nullptr;
+    /** Locally owned DoFs constrained by the scene (supports). */
+    std::vector<types::global_dof_index>     support_dofs;
     TrilinosWrappers::MPI::Vector            solution;
     TrilinosWrappers::MPI::Vector            old_solution;
     TrilinosWrappers::MPI::Vector            older_solution;
