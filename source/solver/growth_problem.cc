@@ -496,7 +496,16 @@ namespace sulcus
         last_min_J        = a.min_J;
         return result;
       }
-      if (it == prm.newton.max_iterations)
+      // A descent that has reached the quadratic phase (unshifted, |R|
+      // falling tenfold per iteration) is a few iterations from
+      // convergence: with the energy globalisation it may finish, up to
+      // twice the limit, instead of throwing the whole descent away.
+      const bool finishing
+        = prm.newton.globalisation == NewtonParameters::Globalisation::energy
+          && newton_shift == 0. && it > 0
+          && a.residual_norm < 0.1 * previous_norm
+          && it < 2 * prm.newton.max_iterations;
+      if (it >= prm.newton.max_iterations && !finishing)
       {
         std::ostringstream s;
         s << "Newton did not converge in " << it

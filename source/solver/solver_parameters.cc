@@ -10,7 +10,9 @@ namespace sulcus
     prm.declare_entry("Max iterations",
                       "20",
                       Patterns::Integer(1, 1000),
-                      "Newton iterations per step before the step is cut.");
+                      "Newton iterations per step before the step is cut "
+                      "(with the energy globalisation up to twice as many "
+                      "while |R| still falls tenfold per iteration).");
     prm.declare_entry("Absolute residual tolerance",
                       "1e-9",
                       Patterns::Double(0.),
