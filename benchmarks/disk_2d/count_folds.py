@@ -14,15 +14,22 @@ import sys
 
 
 def read_polyline(path):
+    """The points of a surface-*.vtu polyline in the order of its segments:
+    a closed outline from its first segment, an open one (the top of a
+    layer) from its end with the smaller x. Folds turn the outline over,
+    so no coordinate orders it."""
     text = open(path).read()
     arrays = re.findall(r"<DataArray[^>]*>(.*?)</DataArray>", text, re.S)
     xyz = [float(v) for v in arrays[0].split()]
     points = [(xyz[i], xyz[i + 1]) for i in range(0, len(xyz), 3)]
     conn = [int(v) for v in arrays[1].split()]
     nxt = {conn[i]: conn[i + 1] for i in range(0, len(conn), 2)}
-    start = conn[0]
+    prev = {b: a for a, b in nxt.items()}
+    ends = [a for a in nxt if a not in prev]
+    start = min(ends, key=lambda i: points[i][0]) if ends else conn[0]
     order = [start]
-    while nxt[order[-1]] != start and len(order) <= len(points):
+    while (order[-1] in nxt and nxt[order[-1]] != start
+           and len(order) <= len(points)):
         order.append(nxt[order[-1]])
     return [points[i] for i in order]
 

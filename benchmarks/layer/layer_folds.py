@@ -9,27 +9,12 @@ the depth of the deepest crease in units of h.
 
     layer_folds.py surface.vtu WIDTH [H] [DEPTH]
 """
-import re
+import os
 import sys
 
-
-def read_points(path):
-    """The points of the polyline in the order of its segments (a crease
-    folds the surface over, so x alone does not order it)."""
-    text = open(path).read()
-    arrays = re.findall(r"<DataArray[^>]*>(.*?)</DataArray>", text, re.S)
-    xyz = [float(v) for v in arrays[0].split()]
-    points = [(xyz[i], xyz[i + 1]) for i in range(0, len(xyz), 3)]
-    conn = [int(v) for v in arrays[1].split()]
-    nxt = {conn[i]: conn[i + 1] for i in range(0, len(conn), 2)}
-    prev = {b: a for a, b in nxt.items()}
-    ends = [a for a in nxt if a not in prev]
-    # Start at the end with the smaller reference x (either works).
-    start = min(ends, key=lambda i: points[i][0]) if ends else conn[0]
-    order = [start]
-    while order[-1] in nxt and len(order) <= len(points):
-        order.append(nxt[order[-1]])
-    return [points[i] for i in order]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "disk_2d"))
+from count_folds import read_polyline  # noqa: E402
 
 
 def creases(heights, depth):
@@ -54,7 +39,7 @@ if __name__ == "__main__":
     path, width = sys.argv[1], float(sys.argv[2])
     h = float(sys.argv[3]) if len(sys.argv) > 3 else 0.05
     depth = float(sys.argv[4]) if len(sys.argv) > 4 else 0.5 * h
-    pts = read_points(path)
+    pts = read_polyline(path)
     # Periodic sides: start the walk at the highest point, so that a crease
     # at the seam is counted once.
     y = [p[1] for p in pts]

@@ -33,11 +33,12 @@ namespace sulcus
 
     const double eta
       = prm.steps.viscosity > 0. && dt > 0. ? prm.steps.viscosity / dt : 0.;
-    const bool  forced = manufactured.enabled;
-    UpdateFlags flags  = update_gradients | update_JxW_values;
-    if (eta > 0. || forced)
+    const bool forced = manufactured.enabled;
+    // Values of u enter the viscous force and the body-force potential.
+    const bool  with_values = eta > 0. || forced;
+    UpdateFlags flags       = update_gradients | update_JxW_values;
+    if (with_values)
       flags |= update_values;
-    const bool                       with_values = eta > 0. || forced;
     FEValues<dim>                    fe_values(mapping, fe, quadrature, flags);
     const unsigned int               n  = fe.n_dofs_per_cell();
     const unsigned int               nq = quadrature.size();
@@ -99,7 +100,7 @@ namespace sulcus
         for (unsigned int i = 0; i < n; ++i)
         {
           grad_N[i] = fe_values.shape_grad_component(i, q, comp[i]);
-          if (eta > 0. || forced)
+          if (with_values)
             N[i] = fe_values.shape_value_component(i, q, comp[i]);
         }
         for (unsigned int i = 0; i < n; ++i)
