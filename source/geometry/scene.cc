@@ -41,8 +41,9 @@ namespace sulcus
                       "For Type = mesh: a closed brain surface (.off, .ply, "
                       ".stl, .obj, .vtk, .vtu) that is filled with graded "
                       "hexahedra, or a tetrahedral volume mesh (.msh Gmsh "
-                      "ASCII, .mesh Medit or Netgen neutral, .neu, .vtk "
-                      "with tetrahedra) that is split into hexahedra. "
+                      "2.2 or 4.1, ASCII or binary; .mesh Medit or Netgen "
+                      "neutral, .neu; .vtk or .vtu with tetrahedra) that is "
+                      "split into hexahedra. "
                       "$NAME and ${NAME} are replaced by environment "
                       "variables, e.g. ${SULCUS_DATA_DIR}/yin2025/"
                       "Human_wk23_whole.off.");

@@ -134,18 +134,21 @@ namespace sulcus
     const std::string ext = extension(filename);
     if (ext == ".msh" || ext == ".mesh" || ext == ".neu")
       return true;
-    if (ext != ".vtk")
+    if (ext != ".vtk" && ext != ".vtu")
       return false;
     try
     {
       surface_readers::MeshBuilder out(filename);
       surface_readers::CellArrays  cells;
       std::vector<long long>       types;
-      bool                         unstructured = false;
-      surface_readers::read_vtk_grid(
-        filename, read_whole_file(filename), out, cells, types, unstructured);
-      return unstructured
-             && std::find(types.begin(), types.end(), 10) != types.end();
+      const std::string            text         = read_whole_file(filename);
+      bool                         unstructured = true;
+      if (ext == ".vtk")
+        surface_readers::read_vtk_grid(
+          filename, text, out, cells, types, unstructured);
+      else
+        surface_readers::read_vtu_grid(filename, text, out, cells, types);
+      return unstructured && surface_readers::has_tetrahedra(types);
     }
     catch (...)
     {
@@ -163,7 +166,8 @@ namespace sulcus
       = {{".msh", &surface_readers::read_msh},
          {".mesh", &surface_readers::read_medit_or_netgen},
          {".neu", &surface_readers::read_medit_or_netgen},
-         {".vtk", &surface_readers::read_vtk_tets}};
+         {".vtk", &surface_readers::read_vtk_tets},
+         {".vtu", &surface_readers::read_vtu_tets}};
     return read_by_extension(filename, readers, "volume mesh");
   }
 } // namespace sulcus

@@ -26,9 +26,10 @@ namespace sulcus
   };
 
   /**
-   * Read a tetrahedral volume mesh: Gmsh .msh (ASCII 2.2 or 4.1), Medit
-   * .mesh, Netgen neutral (.mesh or .neu, told from Medit by content), or
-   * legacy ASCII VTK UNSTRUCTURED_GRID (.vtk, its tetrahedra). Elements other
+   * Read a tetrahedral volume mesh: Gmsh .msh (2.2 or 4.1, ASCII or
+   * binary), Medit .mesh, Netgen neutral (.mesh or .neu, told from Medit by
+   * content), legacy ASCII VTK UNSTRUCTURED_GRID (.vtk) or VTU (.vtu, ASCII
+   * or base64 inline data, compressed or not), their tetrahedra. Elements other
    * than tetrahedra are skipped. Defects are InputErrors with the file and
    * line, as for read_surface(); orientation is not checked here (see
    * orient_tetrahedra()).
@@ -38,7 +39,7 @@ namespace sulcus
 
   /**
    * Whether @p filename is a volume mesh for read_tet_mesh(): by extension
-   * (.msh, .mesh, .neu), or a .vtk file with tetrahedra.
+   * (.msh, .mesh, .neu), or a .vtk or .vtu file with tetrahedra.
    */
   bool
   is_tet_mesh_file(const std::string &filename);

@@ -14,6 +14,7 @@ namespace sulcus
     {
       constexpr long long vtk_triangle = 5;
       constexpr long long vtk_polygon  = 7;
+      constexpr long long vtk_tetra    = 10;
       constexpr long long vtk_quad     = 9;
     } // namespace
 
@@ -250,6 +251,30 @@ namespace sulcus
           0,
           "no faces: none of the " + std::to_string(c.n_cells())
             + " cells is a triangle, polygon or quad (VTK cell types 5, 7, 9)");
+    }
+
+
+
+    void
+    add_tetrahedra(MeshBuilder                  &out,
+                   const CellArrays             &c,
+                   const std::vector<long long> &types)
+    {
+      for (std::size_t k = 0; k < c.n_cells(); ++k)
+        if (types[k] == vtk_tetra)
+        {
+          out.polygons.start(k, c.lines.empty() ? 0 : c.lines[k]);
+          for (long long i = c.offsets[k]; i < c.offsets[k + 1]; ++i)
+            out.polygons.push(c.connectivity[i]);
+        }
+    }
+
+
+
+    bool
+    has_tetrahedra(const std::vector<long long> &types)
+    {
+      return std::find(types.begin(), types.end(), vtk_tetra) != types.end();
     }
   } // namespace surface_readers
 } // namespace sulcus

@@ -250,6 +250,18 @@ namespace sulcus
         return p;
       }
 
+      /**
+       * Continue at @p q, a position after the current one, counting the
+       * line ends in between: after a block of binary data the next word
+       * is the text that follows it (Gmsh binary sections).
+       */
+      void
+      jump_to(const char *q)
+      {
+        current_line += std::count(p, q, '\n');
+        p = q;
+      }
+
       double
       number(const char *what)
       {
@@ -550,6 +562,12 @@ namespace sulcus
         return 0;
       }
 
+      const char *
+      position() const
+      {
+        return p;
+      }
+
     private:
       const char *p;
       const char *end;
@@ -712,6 +730,23 @@ namespace sulcus
 
 
 
+    /**
+     * Add the tetrahedra (VTK type 10) of @p c; finish_tetrahedra() checks
+     * that each has four vertices that exist.
+     */
+    void
+    add_tetrahedra(MeshBuilder                  &out,
+                   const CellArrays             &c,
+                   const std::vector<long long> &types);
+
+
+
+    /** Whether VTK cell @p types include a tetrahedron. */
+    bool
+    has_tetrahedra(const std::vector<long long> &types);
+
+
+
     /* ================================================================== */
     /*  The formats, one file each                                         */
     /* ================================================================== */
@@ -740,6 +775,18 @@ namespace sulcus
     read_vtu(const std::string &file, const std::string &text);
 
     /**
+     * The points, cells and cell types of a VTU file (ASCII, base64 or
+     * zlib-compressed inline data), checked for consistency; read_vtu()
+     * keeps the surface cells, read_vtu_tets() the tetrahedra.
+     */
+    void
+    read_vtu_grid(const std::string      &file,
+                  const std::string      &text,
+                  MeshBuilder            &out,
+                  CellArrays             &cells,
+                  std::vector<long long> &types);
+
+    /**
      * The points, cells and cell types of a legacy ASCII VTK file, checked
      * for consistency; read_vtk() keeps the surface cells, read_vtk_tets()
      * the tetrahedra (type 10).
@@ -752,7 +799,7 @@ namespace sulcus
                   std::vector<long long> &types,
                   bool                   &unstructured);
 
-    /* The volume mesh formats (volume_readers.cc). */
+    /* The volume mesh formats (gmsh.cc, medit_netgen.cc). */
     TetMesh
     read_msh(const std::string &file, const std::string &text);
 
@@ -762,6 +809,9 @@ namespace sulcus
 
     TetMesh
     read_vtk_tets(const std::string &file, const std::string &text);
+
+    TetMesh
+    read_vtu_tets(const std::string &file, const std::string &text);
   } // namespace surface_readers
 } // namespace sulcus
 

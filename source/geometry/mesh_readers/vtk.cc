@@ -253,14 +253,8 @@ namespace sulcus
       std::vector<long long> types;
       bool                   unstructured = false;
       read_vtk_grid(file, text, out, cells, types, unstructured);
-      constexpr long long vtk_tetra = 10;
-      for (std::size_t k = 0; k < cells.n_cells(); ++k)
-        if (unstructured && types[k] == vtk_tetra)
-        {
-          out.polygons.start(k, cells.lines.empty() ? 0 : cells.lines[k]);
-          for (long long i = cells.offsets[k]; i < cells.offsets[k + 1]; ++i)
-            out.polygons.push(cells.connectivity[i]);
-        }
+      if (unstructured)
+        add_tetrahedra(out, cells, types);
       return out.finish_tetrahedra();
     }
   } // namespace surface_readers

@@ -1,5 +1,6 @@
-// The reader of VTU (VTK XML UnstructuredGrid) surfaces: ASCII or base64
-// inline data, zlib-compressed or not.
+// The reader of VTU (VTK XML UnstructuredGrid) files, surfaces or
+// tetrahedral volume meshes: ASCII or base64 inline data, zlib-compressed or
+// not.
 
 #include "reader_tools.h"
 
@@ -479,8 +480,12 @@ namespace sulcus
 
 
 
-    SurfaceMesh
-    read_vtu(const std::string &file, const std::string &text)
+    void
+    read_vtu_grid(const std::string      &file,
+                  const std::string      &text,
+                  MeshBuilder            &out,
+                  CellArrays             &c,
+                  std::vector<long long> &types)
     {
       const XmlTag root = find_tag(file, text, "VTKFile", 0);
       if (!root.found())
@@ -527,7 +532,6 @@ namespace sulcus
              "the Points DataArray must have NumberOfComponents=\"3\"");
       const std::vector<double> xyz
         = read_data_array<double>(file, text, xyz_tag, encoding, 3 * n_points);
-      MeshBuilder out(file, "cell");
       for (std::size_t i = 0; i < n_points; ++i)
         out.add_vertex(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], 0);
 
@@ -547,17 +551,40 @@ namespace sulcus
                line_of(text, cells_tag.begin),
                std::string("<Cells> has no DataArray Name=\"") + name + "\"");
 
-      CellArrays c;
       c.connectivity = read_data_array<long long>(
         file, text, arrays["connectivity"], encoding, any_count);
       const std::vector<long long> ends = read_data_array<long long>(
         file, text, arrays["offsets"], encoding, n_cells);
-      const std::vector<long long> types = read_data_array<long long>(
+      types = read_data_array<long long>(
         file, text, arrays["types"], encoding, n_cells);
       c.offsets.insert(c.offsets.end(), ends.begin(), ends.end());
       check_offsets(file, line_of(text, arrays["offsets"].begin), c);
-      add_cells(out, c, &types);
+    }
+
+
+
+    SurfaceMesh
+    read_vtu(const std::string &file, const std::string &text)
+    {
+      MeshBuilder            out(file, "cell");
+      CellArrays             cells;
+      std::vector<long long> types;
+      read_vtu_grid(file, text, out, cells, types);
+      add_cells(out, cells, &types);
       return out.finish();
+    }
+
+
+
+    TetMesh
+    read_vtu_tets(const std::string &file, const std::string &text)
+    {
+      MeshBuilder            out(file, "tetrahedron");
+      CellArrays             cells;
+      std::vector<long long> types;
+      read_vtu_grid(file, text, out, cells, types);
+      add_tetrahedra(out, cells, types);
+      return out.finish_tetrahedra();
     }
   } // namespace surface_readers
 } // namespace sulcus
