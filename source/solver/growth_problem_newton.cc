@@ -203,6 +203,8 @@ namespace sulcus
                          * std::pow(scene.length_scale(), dim - 1);
     const double tolerance
       = std::max(scale, prm.newton.relative_tolerance * a.residual_norm);
+    if (prm.newton.globalisation == NewtonParameters::Globalisation::kinsol)
+      return kinsol_solve(a, tolerance);
     double previous_norm = a.residual_norm;
 
     TrilinosWrappers::MPI::Vector update(owned_dofs, comm);

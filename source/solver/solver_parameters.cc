@@ -45,19 +45,27 @@ namespace sulcus
     prm.declare_entry(
       "Globalisation",
       "residual",
-      Patterns::Selection("residual|energy"),
+      Patterns::Selection("residual|energy|kinsol"),
       "residual: backtracking on |R|. energy: every step must decrease the "
       "incremental potential E + η/(2Δt)|u - u_n|²; a direction that does "
       "not descend is replaced by that of the shifted tangent K + λM "
       "(λ raised tenfold until it descends, lowered after full steps). "
       "The converged state is the same; the path through an instability "
-      "follows stable states.");
+      "follows stable states. kinsol: SUNDIALS KINSOL's Newton with its "
+      "line search on |R|², using the same residual, tangent, linear "
+      "solver and det F check (for comparison).");
     prm.declare_entry("Max shifts",
                       "8",
                       Patterns::Integer(1, 30),
                       "With energy globalisation: tenfold raises of the "
                       "tangent shift λ per iteration before the step is "
                       "cut.");
+    prm.declare_entry("KINSOL setup interval",
+                      "1",
+                      Patterns::Integer(1, 100),
+                      "With Globalisation = kinsol: iterations between "
+                      "rebuilds of the tangent and its preconditioner (1: "
+                      "Newton; more: KINSOL's modified Newton).");
     prm.leave_subsection();
   }
 
@@ -67,17 +75,19 @@ namespace sulcus
   NewtonParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Newton");
-    max_iterations     = prm.get_integer("Max iterations");
-    absolute_tolerance = prm.get_double("Absolute residual tolerance");
-    relative_tolerance = prm.get_double("Relative residual tolerance");
-    line_search        = prm.get_bool("Line search");
-    max_line_search    = prm.get_integer("Max line search steps");
-    extrapolate        = prm.get_bool("Extrapolate");
-    verbose            = prm.get_bool("Verbose");
-    globalisation      = prm.get("Globalisation") == "energy"
-                           ? Globalisation::energy
-                           : Globalisation::residual;
-    max_shifts         = prm.get_integer("Max shifts");
+    max_iterations        = prm.get_integer("Max iterations");
+    absolute_tolerance    = prm.get_double("Absolute residual tolerance");
+    relative_tolerance    = prm.get_double("Relative residual tolerance");
+    line_search           = prm.get_bool("Line search");
+    max_line_search       = prm.get_integer("Max line search steps");
+    extrapolate           = prm.get_bool("Extrapolate");
+    verbose               = prm.get_bool("Verbose");
+    const std::string g   = prm.get("Globalisation");
+    globalisation         = g == "energy"   ? Globalisation::energy
+                            : g == "kinsol" ? Globalisation::kinsol
+                                            : Globalisation::residual;
+    max_shifts            = prm.get_integer("Max shifts");
+    kinsol_setup_interval = prm.get_integer("KINSOL setup interval");
     prm.leave_subsection();
     if (globalisation == Globalisation::energy && !line_search)
       throw InputError("Newton/Globalisation",

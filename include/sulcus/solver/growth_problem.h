@@ -127,6 +127,17 @@ namespace sulcus
      * @p a is the accepted state, with its tangent. Returns an empty string
      * or why no update was found.
      */
+    /**
+     * The Newton solve of a step by SUNDIALS KINSOL from the state @p start
+     * at `solution` (NewtonParameters::Globalisation::kinsol): KINSOL calls
+     * assemble() for residuals and tangents and the linear solver for its
+     * systems; a state with det F <= 0 is a recoverable failure, on which
+     * KINSOL shortens its step. Converged when |R| <= @p tolerance in the
+     * same 2-norm as the other globalisations.
+     */
+    NewtonResult
+    kinsol_solve(const Assembly &start, double tolerance);
+
     std::string
     energy_update(Assembly                      &a,
                   double                         forcing,

@@ -35,15 +35,27 @@ namespace sulcus
      * tenfold until it does — a shift that only changes the iteration,
      * never the converged equilibrium. Residual backtracking can converge
      * onto the unstable branch and so delay a snap; energy descent cannot.
+     *
+     * `kinsol`: SUNDIALS' KINSOL drives the iteration (its line search on
+     * ½|R|², its own forcing terms) with this problem's residual, tangent,
+     * linear solver and det F check, so that the two Newton codes can be
+     * compared on the same equations (doc/benchmarks.md).
      */
     enum class Globalisation
     {
       residual,
-      energy
+      energy,
+      kinsol
     };
     Globalisation globalisation = Globalisation::residual;
     /** Raises of λ per Newton iteration before the step is cut. */
     unsigned int max_shifts = 8;
+    /**
+     * With KINSOL: iterations between rebuilds of the tangent (1: Newton;
+     * more: KINSOL's modified Newton, which reuses the factorisation or
+     * preconditioner as long as its convergence tests allow).
+     */
+    unsigned int kinsol_setup_interval = 1;
   };
 
   /** Adaptive steps in t with cut-back (DESIGN.md §4). */
