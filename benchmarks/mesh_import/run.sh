@@ -7,8 +7,12 @@
 #
 #   benchmarks/mesh_import/run.sh [BUILD_DIR] [DATA_DIR]
 #
-# Writes results.csv (one row per file), timing.csv and hausdorff.csv here.
+# Writes results.csv (one row per file), timing.csv, hausdorff.csv (whole
+# brain) and hausdorff_half.csv (right hemisphere, Model = right half) here.
+# PARTS (default "files timing hausdorff half") selects what runs.
 set -e
+parts=${PARTS:-files timing hausdorff half}
+want() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../../build}" && pwd)
 export SULCUS_DATA_DIR=$(cd "${2:-$here/../../../shared/data}" && pwd)
@@ -52,6 +56,7 @@ run_case() { # -> work/log, prints seconds
 
 field() { grep -E "$1" "$work/log" | head -n 1 | sed -E "s/$2/\1/"; }
 
+if want files; then
 echo "file,status,repairs,tetrahedra,hexahedra,min_scaled_jacobian,max_aspect_ratio,seconds,message" \
   > "$here/results.csv"
 for f in "$SULCUS_DATA_DIR"/yin2025/*; do
@@ -78,8 +83,10 @@ for f in "$SULCUS_DATA_DIR"/yin2025/*; do
   fi
   first_error=
 done
+fi
 
 # Import time of the human surface, median of 3 (surface size 0.15).
+if want timing; then
 echo "run,seconds,tetrahedralise_seconds" > "$here/timing.csv"
 for r in 1 2 3; do
   case_prm Human_wk23_whole.off 0.15 0 ""
@@ -87,18 +94,27 @@ for r in 1 2 3; do
   t=$(field 'tetrahedralised in' '.*tetrahedralised in ([0-9.e]+) s.*')
   echo "$r,$s,$t" >> "$here/timing.csv"
 done
+fi
 
-# Boundary fidelity under refinement (surface size 0.4).
-echo "global_refinements,cells,boundary_to_input_max,input_to_boundary_max,boundary_to_input_mean,input_to_boundary_mean,held_vertices" > "$here/hausdorff.csv"
-for g in 0 1; do  # level 2 (1 M cells) takes more than 3 min and 6 GB
-  case_prm Human_wk23_whole.off 0.4 "$g" ""
-  run_case > /dev/null
-  cells=$(field 'active cells' '^mesh quality: ([0-9]+) active cells.*')
-  off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) .mean.*')
-  missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) .mean.*')
-  off_mean=$(field 'outer boundary at most' '.*outer boundary at most [0-9.e-]+ .mean ([0-9.e-]+). from the input.*')
-  missed_mean=$(field 'outer boundary at most' '.*input surface at most [0-9.e-]+ .mean ([0-9.e-]+). from the outer.*')
-  held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
-  echo "$g,$cells,$off,$missed,$off_mean,$missed_mean,${held:-0}" >> "$here/hausdorff.csv"
+# Boundary fidelity under refinement (surface size 0.4): the whole brain,
+# and the right hemisphere, which has no interhemispheric fissure.
+hausdorff() { # OUTPUT LEVELS EXTRA_LINES
+  echo "global_refinements,cells,boundary_to_input_max,input_to_boundary_max,boundary_to_input_mean,input_to_boundary_mean,held_vertices" > "$1"
+  for g in $2; do
+    case_prm Human_wk23_whole.off 0.4 "$g" "$3"
+    run_case > /dev/null
+    cells=$(field 'active cells' '^mesh quality: ([0-9]+) active cells.*')
+    off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) .mean.*')
+    missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) .mean.*')
+    off_mean=$(field 'outer boundary at most' '.*outer boundary at most [0-9.e-]+ .mean ([0-9.e-]+). from the input.*')
+    missed_mean=$(field 'outer boundary at most' '.*input surface at most [0-9.e-]+ .mean ([0-9.e-]+). from the outer.*')
+    held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
+    echo "$g,$cells,$off,$missed,$off_mean,$missed_mean,${held:-0}" >> "$1"
+  done
+}
+# Level 2 of the whole brain (1 M cells) takes more than 3 min and 6 GB.
+if want hausdorff; then hausdorff "$here/hausdorff.csv" "0 1" ""; fi
+if want half; then hausdorff "$here/hausdorff_half.csv" "0 1 2" "  set Model = right half"; fi
+for f in results.csv timing.csv hausdorff.csv hausdorff_half.csv; do
+  [ ! -f "$here/$f" ] || cat "$here/$f"
 done
-cat "$here/results.csv" "$here/timing.csv" "$here/hausdorff.csv"

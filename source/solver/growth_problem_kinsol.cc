@@ -26,13 +26,13 @@ namespace sulcus
     // guarantees the 2-norm tolerance of the other globalisations (and is
     // at most one iteration stricter).
     const double n_dofs = static_cast<double>(dof_handler.n_dofs());
-    SUNDIALS::KINSOL<VectorType>::AdditionalData data(
-      SUNDIALS::KINSOL<VectorType>::AdditionalData::linesearch,
-      prm.newton.max_iterations,
-      tolerance / std::sqrt(n_dofs),
-      /*step_tolerance=*/1e-14,
-      /*no_init_setup=*/false,
-      prm.newton.kinsol_setup_interval);
+    using Data          = SUNDIALS::KINSOL<VectorType>::AdditionalData;
+    Data data(prm.newton.line_search ? Data::linesearch : Data::newton,
+              prm.newton.max_iterations,
+              tolerance / std::sqrt(n_dofs),
+              /*step_tolerance=*/1e-14,
+              /*no_init_setup=*/false,
+              prm.newton.kinsol_setup_interval);
     SUNDIALS::KINSOL<VectorType> kinsol(data, comm);
 
     kinsol.reinit_vector = [&](VectorType &v) { v.reinit(owned_dofs, comm); };
