@@ -23,8 +23,8 @@ namespace sulcus
     NewtonResult result;
 
     // KINSOL stops on the max norm of R; |R|_2 <= sqrt(N) |R|_inf, so this
-    // guarantees the 2-norm tolerance of the other globalisations (and is
-    // at most one iteration stricter).
+    // guarantees the 2-norm tolerance of the other globalisations (stricter
+    // by sqrt(N): in Newton's quadratic phase about one more iteration).
     const double n_dofs = static_cast<double>(dof_handler.n_dofs());
     using Data          = SUNDIALS::KINSOL<VectorType>::AdditionalData;
     Data data(prm.newton.line_search ? Data::linesearch : Data::newton,
