@@ -43,14 +43,11 @@ echo "$cases" | while read -r name prm ranks runs solvers; do
           "$top/$prm" > "$dir/case.prm"
       start=$(date +%s.%N)
       status=0
-      if [ "$ranks" -gt 1 ]; then
-        timeout "$limit" "$mpirun" -np "$ranks" "$build/sulcus" \
-          --output-dir "$dir/out" "$dir/case.prm" > "$dir/log.txt" 2>&1 \
-          < /dev/null || status=$?
-      else
-        timeout "$limit" "$build/sulcus" --output-dir "$dir/out" \
-          "$dir/case.prm" > "$dir/log.txt" 2>&1 < /dev/null || status=$?
-      fi
+      launcher=
+      [ "$ranks" -gt 1 ] && launcher="$mpirun -np $ranks"
+      # $launcher is split into words on purpose (empty: run directly).
+      timeout "$limit" $launcher "$build/sulcus" --output-dir "$dir/out" \
+        "$dir/case.prm" > "$dir/log.txt" 2>&1 < /dev/null || status=$?
       end=$(date +%s.%N)
       echo "$status $(python3 -c "print($end - $start)")" > "$dir/run.txt"
       echo "$name $solver run $run: exit $status"

@@ -87,13 +87,12 @@ namespace sulcus
             fail(file,
                  line,
                  "node tag " + std::to_string(tag) + " is not positive");
-          const std::size_t limit = 8 * index + 1024;
-          const bool        fresh = dense(tag, limit)
-                                      ? position[tag] < 0
-                                      : sparse.emplace(tag, index).second;
+          const bool in_table = dense(tag, 8 * index + 1024);
+          const bool fresh
+            = in_table ? position[tag] < 0 : sparse.emplace(tag, index).second;
           if (!fresh)
             fail(file, line, "node tag " + std::to_string(tag) + " repeats");
-          if (dense(tag, limit))
+          if (in_table)
             position[tag] = static_cast<long long>(index);
         }
 
@@ -403,6 +402,32 @@ namespace sulcus
           out.add_vertex(x, y, z, line);
         }
 
+        /**
+         * The nodes of element @p element of Gmsh @p type (of @p nodes
+         * nodes), stored as @p tag_type (int32 in 2.2, size_t in 4.1): a
+         * tetrahedron is added to @p out, any other element skipped.
+         */
+        void
+        element_nodes(MeshBuilder       &out,
+                      const TagMap      &tags,
+                      const long long    type,
+                      const unsigned int nodes,
+                      const long long    element,
+                      const Scalar       tag_type)
+        {
+          if (type == gmsh_tetrahedron)
+            add_tetrahedron(in.file,
+                            out,
+                            tags,
+                            element,
+                            line,
+                            [&] {
+                              return data.value<long long>(tag_type, "a tag");
+                            });
+          else
+            data.skip(tag_type, nodes);
+        }
+
         void
         finish(const char *section_end)
         {
@@ -449,39 +474,31 @@ namespace sulcus
         GmshBinary        b(in, format);
         long long         type = 0, n_tags = 0, left = 0;
         unsigned int      nodes = 0;
-        read_counted(in.file,
-                     n,
-                     "elements",
-                     [&](const std::size_t i)
-                     {
-                       if (left == 0)
-                       {
-                         type   = b.integer();
-                         left   = b.integer();
-                         n_tags = b.integer();
-                         nodes  = nodes_of_element_type(in.file, b.line, type);
-                         if (left < 1 || static_cast<std::size_t>(left) > n - i)
-                           fail(in.file,
-                                b.line,
-                                "a binary element block announces "
-                                  + std::to_string(left) + " elements of type "
-                                  + std::to_string(type) + " after "
-                                  + std::to_string(i) + " of the "
-                                  + std::to_string(n) + " of $Elements");
-                       }
-                       --left;
-                       const long long element = b.integer();
-                       b.skip(Scalar::int32, n_tags);
-                       if (type == gmsh_tetrahedron)
-                         add_tetrahedron(in.file,
-                                         out,
-                                         tags,
-                                         element,
-                                         b.line,
-                                         [&] { return b.integer(); });
-                       else
-                         b.skip(Scalar::int32, nodes);
-                     });
+        read_counted(
+          in.file,
+          n,
+          "elements",
+          [&](const std::size_t i)
+          {
+            if (left == 0)
+            {
+              type   = b.integer();
+              left   = b.integer();
+              n_tags = b.integer();
+              nodes  = nodes_of_element_type(in.file, b.line, type);
+              if (left < 1 || static_cast<std::size_t>(left) > n - i)
+                fail(in.file,
+                     b.line,
+                     "a binary element block announces " + std::to_string(left)
+                       + " elements of type " + std::to_string(type) + " after "
+                       + std::to_string(i) + " of the " + std::to_string(n)
+                       + " of $Elements");
+            }
+            --left;
+            const long long element = b.integer();
+            b.skip(Scalar::int32, n_tags);
+            b.element_nodes(out, tags, type, nodes, element, Scalar::int32);
+          });
         b.finish("$EndElements");
       }
 
@@ -583,16 +600,12 @@ namespace sulcus
                                     [&](std::size_t)
                                     {
                                       const long long element = b.size();
-                                      if (type == gmsh_tetrahedron)
-                                        add_tetrahedron(in.file,
-                                                        out,
-                                                        tags,
-                                                        element,
-                                                        b.line,
-                                                        [&]
-                                                        { return b.size(); });
-                                      else
-                                        b.skip(Scalar::uint64, nodes);
+                                      b.element_nodes(out,
+                                                      tags,
+                                                      type,
+                                                      nodes,
+                                                      element,
+                                                      Scalar::uint64);
                                     });
                        held += n;
                      });
