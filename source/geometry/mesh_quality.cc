@@ -4,6 +4,7 @@
 #include <sulcus/geometry/mesh_quality.h>
 
 #include <limits>
+#include <sstream>
 
 namespace sulcus
 {
@@ -35,8 +36,13 @@ namespace sulcus
   void
   MeshQuality::print(std::ostream &out, const double thickness) const
   {
+    // Six digits, whatever the stream's precision: the volume is compared
+    // with that of the input tetrahedra, printed so by the import report.
+    std::ostringstream volume_text;
+    volume_text.precision(6);
+    volume_text << volume;
     out << "mesh quality: " << n_cells << " active cells, " << n_surface_faces
-        << " faces on the outer surface\n"
+        << " faces on the outer surface, volume " << volume_text.str() << "\n"
         << "mesh quality: scaled Jacobian " << min_scaled_jacobian << " to "
         << max_scaled_jacobian << " (worst cell at " << worst_cell_centre
         << "), largest aspect ratio " << max_aspect_ratio << "\n"
@@ -61,6 +67,7 @@ namespace sulcus
       if (cell->is_locally_owned())
       {
         ++q.n_cells;
+        q.volume += cell->measure();
         std::array<Point<dim>, GeometryInfo<dim>::vertices_per_cell> corners;
         for (const unsigned int v : cell->vertex_indices())
           corners[v] = cell->vertex(v);
@@ -98,6 +105,7 @@ namespace sulcus
       comm = p->get_communicator();
     q.n_cells         = Utilities::MPI::sum(q.n_cells, comm);
     q.n_surface_faces = Utilities::MPI::sum(q.n_surface_faces, comm);
+    q.volume          = Utilities::MPI::sum(q.volume, comm);
     // The worst cell's centre comes from the rank that has it.
     const auto minimum        = Utilities::MPI::min_max_avg(min_j, comm);
     q.min_scaled_jacobian     = minimum.min;

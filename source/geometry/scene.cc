@@ -357,15 +357,15 @@ namespace sulcus
 
 
   template <int dim>
-  std::array<double, 4>
+  BoundaryFidelity
   Scene<dim>::distance_to_input(const Triangulation<dim>   &tria,
                                 const SurfaceDistance<dim> &boundary) const
   {
-    double off = 0., missed = 0., off_sum = 0., missed_sum = 0.;
-    double n_off = 0., n_missed = 0.;
+    BoundaryFidelity result;
     if constexpr (dim == 3)
       if (snapper)
       {
+        double off = -1., off_sum = 0., n_off = 0.;
         // Boundary vertices of owned cells (shared ones counted per face:
         // the mean is over face corners).
         for (const auto &cell : tria.active_cell_iterators())
@@ -375,35 +375,52 @@ namespace sulcus
                   && cell->face(f)->boundary_id() == BoundaryId::outer)
                 for (const unsigned int v : cell->face(f)->vertex_indices())
                 {
-                  const double d
-                    = snapper->surface().distance(cell->face(f)->vertex(v));
-                  off = std::max(off, d);
+                  const Point<3> &p = cell->face(f)->vertex(v);
+                  const double    d = snapper->surface().distance(p);
+                  if (d > off)
+                  {
+                    off                   = d;
+                    result.boundary_worst = p;
+                  }
                   off_sum += d;
                   n_off += 1.;
                 }
         // The boundary is gathered on every rank: each computes the same.
+        double missed = -1., missed_sum = 0., n_missed = 0.;
         for (const auto &t : snapper->surface().simplices())
           for (const auto &p : t)
           {
             const double d = boundary.distance(p);
-            missed         = std::max(missed, d);
+            if (d > missed)
+            {
+              missed             = d;
+              result.input_worst = p;
+            }
             missed_sum += d;
             n_missed += 1.;
           }
         if (const auto *p
             = dynamic_cast<const parallel::TriangulationBase<dim> *>(&tria))
         {
-          off     = Utilities::MPI::max(off, p->get_communicator());
-          off_sum = Utilities::MPI::sum(off_sum, p->get_communicator());
-          n_off   = Utilities::MPI::sum(n_off, p->get_communicator());
+          const MPI_Comm comm = p->get_communicator();
+          // The farthest boundary vertex comes from the rank that has it.
+          const auto largest = Utilities::MPI::min_max_avg(off, comm);
+          off                = largest.max;
+          result.boundary_worst
+            = Utilities::MPI::broadcast(comm,
+                                        result.boundary_worst,
+                                        largest.max_index);
+          off_sum = Utilities::MPI::sum(off_sum, comm);
+          n_off   = Utilities::MPI::sum(n_off, comm);
         }
+        result.boundary_max  = std::max(off, 0.);
+        result.input_max     = std::max(missed, 0.);
+        result.boundary_mean = n_off > 0. ? off_sum / n_off : 0.;
+        result.input_mean    = n_missed > 0. ? missed_sum / n_missed : 0.;
       }
     (void)tria;
     (void)boundary;
-    return {{off,
-             missed,
-             n_off > 0. ? off_sum / n_off : 0.,
-             n_missed > 0. ? missed_sum / n_missed : 0.}};
+    return result;
   }
 
 

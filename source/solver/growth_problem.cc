@@ -132,13 +132,18 @@ namespace sulcus
     if (prm.scene.type == SceneParameters::Type::mesh)
     {
       // Round-off (a flat face on its own input triangle) printed as 0.
-      auto d = scene.distance_to_input(triangulation, distance);
-      for (auto &x : d)
-        x = x < 1e-12 ? 0. : x;
-      pcout << "mesh import: outer boundary at most " << d[0] << " (mean "
-            << d[2] << ") from the input surface, input surface "
-            << "at most " << d[1] << " (mean " << d[3]
+      const auto fidelity = scene.distance_to_input(triangulation, distance);
+      const auto print    = [](const double x) { return x < 1e-12 ? 0. : x; };
+      pcout << "mesh import: outer boundary at most "
+            << print(fidelity.boundary_max) << " (mean "
+            << print(fidelity.boundary_mean) << ") from the input surface, "
+            << "input surface at most " << print(fidelity.input_max)
+            << " (mean " << print(fidelity.input_mean)
             << ") from the outer boundary" << std::endl;
+      if (fidelity.boundary_max > 1e-12 || fidelity.input_max > 1e-12)
+        pcout << "mesh import: farthest boundary vertex at "
+              << fidelity.boundary_worst << ", farthest input vertex at "
+              << fidelity.input_worst << std::endl;
     }
     const MeshQuality quality
       = compute_mesh_quality(triangulation, scene.outer_surface_ids());

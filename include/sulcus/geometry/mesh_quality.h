@@ -36,6 +36,12 @@ namespace sulcus
     double             min_surface_face_size  = 0.;
     double             max_surface_face_size  = 0.;
     double             max_surface_cell_depth = 0.;
+    /**
+     * The summed measure of the active cells (area in 2D): for an imported
+     * volume mesh it shows that the tetrahedron-to-hexahedron split and the
+     * smoothing kept the volume of the tetrahedra.
+     */
+    double volume = 0.;
     /** The cell with the smallest scaled Jacobian, by its centre. */
     Point<3> worst_cell_centre;
 

@@ -102,6 +102,22 @@ namespace sulcus
    * A scene models only what it needs: the 2D scenes are plane-strain
    * cross-sections, not thin 3D slabs.
    */
+  /**
+   * Distances between the meshed outer boundary and the input surface of an
+   * imported brain (Scene::distance_to_input).
+   */
+  struct BoundaryFidelity
+  {
+    /** Largest and mean distance of a boundary vertex from the input. */
+    double boundary_max = 0., boundary_mean = 0.;
+    /** Largest and mean distance of an input vertex from the boundary. */
+    double input_max = 0., input_mean = 0.;
+    /** The boundary vertex and the input vertex farthest off. */
+    Point<3> boundary_worst, input_worst;
+  };
+
+
+
   template <int dim>
   class Scene
   {
@@ -130,13 +146,13 @@ namespace sulcus
     fit_to_surface(parallel::distributed::Triangulation<dim> &tria) const;
 
     /**
-     * For an imported brain: the largest distance of a vertex of the outer
-     * boundary from the input surface, and of a vertex of the input surface
-     * from the outer boundary @p boundary (the two halves of the Hausdorff
-     * distance, sampled at vertices), then the means of the two. Zero for
-     * built-in scenes.
+     * For an imported brain: the two halves of the Hausdorff distance
+     * between the outer boundary @p boundary and the input surface, sampled
+     * at vertices, with their means and where the maxima are (so that a
+     * distance that does not fall under refinement can be traced to the
+     * feature that holds it). Zero for built-in scenes.
      */
-    std::array<double, 4>
+    BoundaryFidelity
     distance_to_input(const Triangulation<dim>   &tria,
                       const SurfaceDistance<dim> &boundary) const;
 
