@@ -8,10 +8,11 @@
 #   benchmarks/mesh_import/run.sh [BUILD_DIR] [DATA_DIR]
 #
 # Writes results.csv (one row per file), timing.csv, hausdorff.csv (whole
-# brain) and hausdorff_half.csv (right hemisphere, Model = right half) here.
-# PARTS (default "files timing hausdorff half") selects what runs.
+# brain), hausdorff_half.csv (right hemisphere, Model = right half) and
+# hausdorff_macaque.csv (a single macaque hemisphere) here.
+# PARTS (default "files timing hausdorff half macaque") selects what runs.
 set -e
-parts=${PARTS:-files timing hausdorff half}
+parts=${PARTS:-files timing hausdorff half macaque}
 want() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../../build}" && pwd)
@@ -96,25 +97,33 @@ for r in 1 2 3; do
 done
 fi
 
-# Boundary fidelity under refinement (surface size 0.4): the whole brain,
-# and the right hemisphere, which has no interhemispheric fissure.
-hausdorff() { # OUTPUT LEVELS EXTRA_LINES
-  echo "global_refinements,cells,boundary_to_input_max,input_to_boundary_max,boundary_to_input_mean,input_to_boundary_mean,held_vertices" > "$1"
-  for g in $2; do
-    case_prm Human_wk23_whole.off 0.4 "$g" "$3"
+# Boundary fidelity under refinement: the whole brain and its right
+# hemisphere (surface size 0.4; the cut plane of the half model runs through
+# the interhemispheric fissure), and a single macaque hemisphere.
+hausdorff() { # OUTPUT FILE SIZE LEVELS EXTRA_LINES
+  echo "global_refinements,cells,boundary_to_input_max,input_to_boundary_max,boundary_to_input_mean,input_to_boundary_mean,part_way_vertices,held_vertices,min_scaled_jacobian,farthest_boundary_vertex,farthest_input_vertex" > "$1"
+  for g in $4; do
+    case_prm "$2" "$3" "$g" "$5"
     run_case > /dev/null
     cells=$(field 'active cells' '^mesh quality: ([0-9]+) active cells.*')
     off=$(field 'outer boundary at most' '.*outer boundary at most ([0-9.e-]+) .mean.*')
     missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) .mean.*')
     off_mean=$(field 'outer boundary at most' '.*outer boundary at most [0-9.e-]+ .mean ([0-9.e-]+). from the input.*')
     missed_mean=$(field 'outer boundary at most' '.*input surface at most [0-9.e-]+ .mean ([0-9.e-]+). from the outer.*')
+    part=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) part of the way.*/\1/')
     held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
-    echo "$g,$cells,$off,$missed,$off_mean,$missed_mean,${held:-0}" >> "$1"
+    sj=$(field '^mesh quality: scaled Jacobian' '^mesh quality: scaled Jacobian ([-0-9.e]+) to.*')
+    at_b=$(field 'farthest boundary vertex' '.*farthest boundary vertex at ([^,]*), farthest.*')
+    at_i=$(field 'farthest boundary vertex' '.*farthest input vertex at (.*)$')
+    echo "$g,$cells,$off,$missed,$off_mean,$missed_mean,${part:-0},${held:-0},$sj,$at_b,$at_i" >> "$1"
   done
 }
-# Level 2 of the whole brain (1 M cells) takes more than 3 min and 6 GB.
-if want hausdorff; then hausdorff "$here/hausdorff.csv" "0 1" ""; fi
-if want half; then hausdorff "$here/hausdorff_half.csv" "0 1 2" "  set Model = right half"; fi
-for f in results.csv timing.csv hausdorff.csv hausdorff_half.csv; do
+# Level 2 of the whole brain (1 M cells) takes about 6 GB.
+if want hausdorff; then hausdorff "$here/hausdorff.csv" Human_wk23_whole.off 0.4 "0 1 2" ""; fi
+if want half; then hausdorff "$here/hausdorff_half.csv" Human_wk23_whole.off 0.4 "0 1 2" "  set Model = right half"; fi
+# One hemisphere on its own (no interhemispheric fissure), meshed closer to
+# its surface (Surface accuracy 0.05 of the cell size 0.2).
+if want macaque; then hausdorff "$here/hausdorff_macaque.csv" MacaqueR_G85.ply 0.2 "0 1 2" "  set Surface accuracy = 0.05"; fi
+for f in results.csv timing.csv hausdorff.csv hausdorff_half.csv hausdorff_macaque.csv; do
   [ ! -f "$here/$f" ] || cat "$here/$f"
 done

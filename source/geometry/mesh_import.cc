@@ -229,9 +229,9 @@ namespace sulcus
      * surface (the split put the new ones on the tetrahedra's flat faces):
      * the coarse mesh then starts on the brain surface, as its refinements
      * will be. Vertices on the symmetry plane of a half brain stay. Returns
-     * the largest move.
+     * the largest move and the number of vertices left off the surface.
      */
-    double
+    std::pair<double, unsigned int>
     project_boundary_vertices(ImportedMesh &mesh)
     {
       const auto on_boundary
@@ -245,7 +245,8 @@ namespace sulcus
       // across a narrow gap that the tetrahedra bridged, the vertex stays.
       SurfaceDistance<3> surface;
       surface.reinit(mesh.surface);
-      double largest = 0.;
+      double       largest = 0.;
+      unsigned int held    = 0;
       for (unsigned int v = 0; v < mesh.vertices.size(); ++v)
         if (on_boundary[v]
             && !(mesh.has_symmetry
@@ -257,11 +258,14 @@ namespace sulcus
           const double   before = worst_corner(v);
           mesh.vertices[v]      = surface.closest_point(old);
           if (worst_corner(v) < std::min(0.25 * before, 0.05))
+          {
             mesh.vertices[v] = old;
+            held += old.distance(surface.closest_point(old)) > 1e-12;
+          }
           else
             largest = std::max(largest, old.distance(mesh.vertices[v]));
         }
-      return largest;
+      return {largest, held};
     }
   } // namespace
 
@@ -487,11 +491,26 @@ namespace sulcus
     report.push_back("split into " + std::to_string(result.cells.size())
                      + " hexahedra with "
                      + std::to_string(result.vertices.size()) + " vertices");
-    const double moved = project_boundary_vertices(result);
+    // A boundary vertex whose move would spoil a thin cell under the
+    // surface may move once the interior vertices have been smoothed away
+    // from it: projection and smoothing alternate while that gains.
+    double       moved = 0., worst = 0.;
+    unsigned int held = 0;
+    for (unsigned int round = 0; round < 4; ++round)
+    {
+      const auto [largest, left] = project_boundary_vertices(result);
+      moved                      = std::max(moved, largest);
+      worst             = smooth_hexahedra(result.vertices, result.cells, 10);
+      const bool gained = round == 0 || left < held;
+      held              = left;
+      if (held == 0 || !gained)
+        break;
+    }
     report.push_back("boundary edge midpoints and face centres moved onto the "
                      "input surface, by at most "
-                     + format(moved < 1e-12 ? 0. : moved, 3));
-    const double worst = smooth_hexahedra(result.vertices, result.cells, 10);
+                     + format(moved < 1e-12 ? 0. : moved, 3) + " ("
+                     + std::to_string(held)
+                     + " held back to keep their cells valid)");
     report.push_back("interior vertices smoothed: smallest scaled Jacobian "
                      + format(worst, 3));
     return result;

@@ -346,7 +346,8 @@ namespace sulcus
         const SnapStatistics s = snapper->snap(tria, BoundaryId::outer);
         std::ostringstream   line;
         line << "refined boundary: " << s.moved
-             << " vertices moved onto the input surface, " << s.held
+             << " vertices moved onto the input surface, " << s.part_way
+             << " part of the way and " << s.held
              << " held back to keep their cells valid (at most "
              << s.largest_held_distance << " off the surface)";
         report.push_back(line.str());

@@ -92,9 +92,6 @@ namespace sulcus
         if (bound.count(cell) == 0)
           bound[cell] = std::min(0.25 * cell_quality(cell), 0.05);
 
-    // Moves that spoil a cell on their own are dropped first; then all are
-    // made, and those of cells that their combination spoils are undone
-    // until every cell keeps its bound.
     const auto place = [&](const unsigned int i, const Point<3> &p)
     {
       for (const auto &cell : around[i])
@@ -105,48 +102,79 @@ namespace sulcus
             return;
           }
     };
-    std::set<unsigned int> moving;
-    for (const auto &[i, p] : target)
+    const auto keeps_bounds = [&](const unsigned int i)
     {
-      place(i, p);
-      bool good = true;
       for (const auto &cell : around[i])
-        good = good && cell_quality(cell) >= bound[cell];
-      place(i, original[i]);
-      if (good)
-        moving.insert(i);
-    }
-    for (const unsigned int i : moving)
-      place(i, target[i]);
-    for (bool changed = true; changed;)
+        if (cell_quality(cell) < bound[cell])
+          return false;
+      return true;
+    };
+
+    // Whole moves first, then half, a quarter and an eighth of the way for
+    // the vertices still short of the surface: a vertex whose whole move
+    // spoils a cell gets as close as its cells allow, and the next
+    // refinement, with smaller cells around it, tries the rest. In each
+    // round, moves that spoil a cell on their own are dropped; then all are
+    // made, and those of cells that their combination spoils are undone
+    // (earlier rounds left every cell within its bound, so undoing this
+    // round's moves always ends).
+    std::map<unsigned int, Point<3>> position = original;
+    std::set<unsigned int>           short_of_surface;
+    for (const auto &[i, p] : target)
+      short_of_surface.insert(i);
+    for (const double fraction : {1., 0.5, 0.25, 0.125})
     {
-      changed = false;
-      for (const auto &[cell, minimum] : bound)
-        if (cell_quality(cell) < minimum)
-          for (const unsigned int v : cell->vertex_indices())
-          {
-            const unsigned int i = cell->vertex_index(v);
-            if (moving.erase(i) > 0)
+      std::map<unsigned int, Point<3>> trial;
+      for (const unsigned int i : short_of_surface)
+      {
+        const Point<3> p = position[i] + fraction * (target[i] - position[i]);
+        place(i, p);
+        if (keeps_bounds(i))
+          trial[i] = p;
+        place(i, position[i]);
+      }
+      for (const auto &[i, p] : trial)
+        place(i, p);
+      for (bool changed = true; changed;)
+      {
+        changed = false;
+        for (const auto &[cell, minimum] : bound)
+          if (cell_quality(cell) < minimum)
+            for (const unsigned int v : cell->vertex_indices())
             {
-              place(i, original[i]);
-              changed = true;
+              const unsigned int i = cell->vertex_index(v);
+              if (trial.erase(i) > 0)
+              {
+                place(i, position[i]);
+                changed = true;
+              }
             }
-          }
+      }
+      for (const auto &[i, p] : trial)
+      {
+        position[i] = p;
+        if (fraction == 1.)
+          short_of_surface.erase(i);
+      }
     }
 
     SnapStatistics result;
     for (const auto &[i, p] : target)
-      if (moving.count(i) > 0)
+      if (short_of_surface.count(i) == 0)
         ++result.moved;
       else
       {
-        ++result.held;
+        if (position[i].distance(original[i]) > 0.)
+          ++result.part_way;
+        else
+          ++result.held;
         result.largest_held_distance
-          = std::max(result.largest_held_distance, p.distance(original[i]));
+          = std::max(result.largest_held_distance, p.distance(position[i]));
       }
     const MPI_Comm comm = tria.get_communicator();
     result.moved        = Utilities::MPI::sum(result.moved, comm);
     result.held         = Utilities::MPI::sum(result.held, comm);
+    result.part_way     = Utilities::MPI::sum(result.part_way, comm);
     result.largest_held_distance
       = Utilities::MPI::max(result.largest_held_distance, comm);
     return result;

@@ -13,9 +13,11 @@ namespace sulcus
   struct SnapStatistics
   {
     unsigned long long moved = 0;
-    /** Left where they were because moving them would spoil a cell. */
+    /** Moved only part of the way: the whole move would spoil a cell. */
+    unsigned long long part_way = 0;
+    /** Left where they were: any move tried would spoil a cell. */
     unsigned long long held = 0;
-    /** Largest distance of a held vertex from the surface. */
+    /** Largest distance of a vertex short of the surface from its target. */
     double largest_held_distance = 0.;
   };
 
@@ -35,7 +37,12 @@ namespace sulcus
    * quarter of what it had (and below 0.05); moves are decided all at once
    * against the unmoved mesh and undone cell by cell where their
    * combination spoils a cell, so the result does not depend on the
-   * vertex numbering, which differs between MPI ranks.
+   * vertex numbering, which differs between MPI ranks. A vertex whose
+   * whole move is undone then tries half, a quarter and an eighth of the
+   * remaining way (the same rules in each round): it ends as close to the
+   * surface as its cells allow, and each later refinement tries again, so
+   * the distance of the boundary from the input surface keeps falling
+   * where a whole move would invert a thin cell.
    */
   class SurfaceSnap
   {
