@@ -9,10 +9,12 @@
 #
 # Writes results.csv (one row per file), timing.csv, hausdorff.csv (whole
 # brain), hausdorff_half.csv (right hemisphere, Model = right half) and
+# hausdorff_accurate.csv (the whole brain meshed closer to its surface) and
 # hausdorff_macaque.csv (a single macaque hemisphere) here.
-# PARTS (default "files timing hausdorff half macaque") selects what runs.
+# PARTS (default "files timing hausdorff half accurate macaque") selects
+# what runs.
 set -e
-parts=${PARTS:-files timing hausdorff half macaque}
+parts=${PARTS:-files timing hausdorff half accurate macaque}
 want() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../../build}" && pwd)
@@ -110,8 +112,9 @@ hausdorff() { # OUTPUT FILE SIZE LEVELS EXTRA_LINES
     missed=$(field 'outer boundary at most' '.*input surface at most ([0-9.e-]+) .mean.*')
     off_mean=$(field 'outer boundary at most' '.*outer boundary at most [0-9.e-]+ .mean ([0-9.e-]+). from the input.*')
     missed_mean=$(field 'outer boundary at most' '.*input surface at most [0-9.e-]+ .mean ([0-9.e-]+). from the outer.*')
-    part=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) part of the way.*/\1/')
-    held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) held back.*/\1/')
+    # After refinement the snap's line, on the coarse mesh the import's.
+    part=$(grep 'refined boundary' "$work/log" | tail -n 1 | sed -E 's/.* ([0-9]+) part of the way.*/\1/')
+    held=$(grep 'held back' "$work/log" | tail -n 1 | sed -E 's/.*[ (]([0-9]+) held back.*/\1/')
     sj=$(field '^mesh quality: scaled Jacobian' '^mesh quality: scaled Jacobian ([-0-9.e]+) to.*')
     at_b=$(field 'farthest boundary vertex' '.*farthest boundary vertex at ([^,]*), farthest.*')
     at_i=$(field 'farthest boundary vertex' '.*farthest input vertex at (.*)$')
@@ -123,7 +126,10 @@ if want hausdorff; then hausdorff "$here/hausdorff.csv" Human_wk23_whole.off 0.4
 if want half; then hausdorff "$here/hausdorff_half.csv" Human_wk23_whole.off 0.4 "0 1 2" "  set Model = right half"; fi
 # One hemisphere on its own (no interhemispheric fissure), meshed closer to
 # its surface (Surface accuracy 0.05 of the cell size 0.2).
+# The whole brain meshed closer to its surface (Surface accuracy 0.02 of
+# the cell size 0.4), so that the coarse mesh bridges fewer narrow gaps.
+if want accurate; then hausdorff "$here/hausdorff_accurate.csv" Human_wk23_whole.off 0.4 "0 1 2" "  set Surface accuracy = 0.02"; fi
 if want macaque; then hausdorff "$here/hausdorff_macaque.csv" MacaqueR_G85.ply 0.2 "0 1 2" "  set Surface accuracy = 0.05"; fi
-for f in results.csv timing.csv hausdorff.csv hausdorff_half.csv hausdorff_macaque.csv; do
+for f in results.csv timing.csv hausdorff.csv hausdorff_half.csv hausdorff_accurate.csv hausdorff_macaque.csv; do
   [ ! -f "$here/$f" ] || cat "$here/$f"
 done
