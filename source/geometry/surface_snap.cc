@@ -158,9 +158,27 @@ namespace sulcus
       }
     }
 
+    // A vertex on the border of two ranks' cells is counted by the lowest
+    // rank among the cells with an outer face at it (every rank sees the
+    // same cells there, owned or ghost), so that the counts do not depend
+    // on the partition.
+    const auto counted_here = [&](const unsigned int i)
+    {
+      types::subdomain_id owner = numbers::invalid_subdomain_id;
+      for (const auto &cell : around[i])
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary()
+              && cell->face(f)->boundary_id() == outer)
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+              if (cell->face(f)->vertex_index(v) == i)
+                owner = std::min(owner, cell->subdomain_id());
+      return owner == tria.locally_owned_subdomain();
+    };
     SnapStatistics result;
     for (const auto &[i, p] : target)
-      if (short_of_surface.count(i) == 0)
+      if (!counted_here(i))
+        continue;
+      else if (short_of_surface.count(i) == 0)
         ++result.moved;
       else
       {

@@ -9,7 +9,7 @@
 
 namespace sulcus
 {
-  /** What SurfaceSnap::snap() did, summed over all MPI ranks. */
+  /** What SurfaceSnap::snap() did, over all MPI ranks (each vertex once). */
   struct SnapStatistics
   {
     unsigned long long moved = 0;
