@@ -228,11 +228,13 @@ namespace sulcus
      * Move the vertices of the hexahedra's boundary faces onto the input
      * surface (the split put the new ones on the tetrahedra's flat faces):
      * the coarse mesh then starts on the brain surface, as its refinements
-     * will be. Vertices on the symmetry plane of a half brain stay. Returns
-     * the largest move and the number of vertices left off the surface.
+     * will be (@p surface is the input surface). Vertices on the symmetry
+     * plane of a half brain stay. Returns the largest move and the number
+     * of vertices left off the surface.
      */
     std::pair<double, unsigned int>
-    project_boundary_vertices(ImportedMesh &mesh)
+    project_boundary_vertices(ImportedMesh             &mesh,
+                              const SurfaceDistance<3> &surface)
     {
       const auto on_boundary
         = boundary_vertices(mesh.cells, mesh.vertices.size());
@@ -243,8 +245,6 @@ namespace sulcus
       // A move is kept only if the cells around the vertex stay as good as
       // a quarter of what they were (and valid): where the closest point is
       // across a narrow gap that the tetrahedra bridged, the vertex stays.
-      SurfaceDistance<3> surface;
-      surface.reinit(mesh.surface);
       double       largest = 0.;
       unsigned int held    = 0;
       for (unsigned int v = 0; v < mesh.vertices.size(); ++v)
@@ -494,11 +494,15 @@ namespace sulcus
     // A boundary vertex whose move would spoil a thin cell under the
     // surface may move once the interior vertices have been smoothed away
     // from it: projection and smoothing alternate while that gains.
+    const auto         fit_start = Clock::now();
+    SurfaceDistance<3> surface;
+    surface.reinit(result.surface);
     double       moved = 0., worst = 0.;
-    unsigned int held = 0;
+    unsigned int held = 0, rounds = 0;
     for (unsigned int round = 0; round < 4; ++round)
     {
-      const auto [largest, left] = project_boundary_vertices(result);
+      ++rounds;
+      const auto [largest, left] = project_boundary_vertices(result, surface);
       moved                      = std::max(moved, largest);
       worst             = smooth_hexahedra(result.vertices, result.cells, 10);
       const bool gained = round == 0 || left < held;
@@ -513,6 +517,9 @@ namespace sulcus
                      + " held back to keep their cells valid)");
     report.push_back("interior vertices smoothed: smallest scaled Jacobian "
                      + format(worst, 3));
+    report.push_back("timing: boundary fit (" + std::to_string(rounds)
+                     + " rounds of projection and smoothing) in "
+                     + format(seconds_since(fit_start), 3) + " s");
     return result;
   }
 
