@@ -224,48 +224,69 @@ namespace sulcus
       return surface;
     }
 
+    /** What fit_boundary_to_surface() did. */
+    struct BoundaryFit
+    {
+      double       largest_move          = 0.;
+      unsigned int held                  = 0;
+      unsigned int rounds                = 0;
+      double       worst_scaled_jacobian = 0.;
+    };
+
     /**
      * Move the vertices of the hexahedra's boundary faces onto the input
      * surface (the split put the new ones on the tetrahedra's flat faces):
      * the coarse mesh then starts on the brain surface, as its refinements
-     * will be (@p surface is the input surface). Vertices on the symmetry
-     * plane of a half brain stay. Returns the largest move and the number
-     * of vertices left off the surface.
+     * will be. Vertices on the symmetry plane of a half brain stay. A move
+     * is kept only if the cells around the vertex stay as good as a quarter
+     * of what they were (and valid): where the closest point is across a
+     * narrow gap that the tetrahedra bridged, the vertex stays. Such a
+     * vertex may move once the interior vertices have been smoothed away
+     * from it, so projection and smoothing alternate (at most four rounds)
+     * while fewer vertices are held.
      */
-    std::pair<double, unsigned int>
-    project_boundary_vertices(ImportedMesh             &mesh,
-                              const SurfaceDistance<3> &surface)
+    BoundaryFit
+    fit_boundary_to_surface(ImportedMesh &mesh)
     {
+      SurfaceDistance<3> surface;
+      surface.reinit(mesh.surface);
       const auto on_boundary
         = boundary_vertices(mesh.cells, mesh.vertices.size());
       const auto around = cells_at_vertices(mesh.cells, mesh.vertices.size());
       const auto worst_corner = [&](const unsigned int v)
       { return worst_scaled_jacobian(around[v], mesh.cells, mesh.vertices); };
 
-      // A move is kept only if the cells around the vertex stay as good as
-      // a quarter of what they were (and valid): where the closest point is
-      // across a narrow gap that the tetrahedra bridged, the vertex stays.
-      double       largest = 0.;
-      unsigned int held    = 0;
-      for (unsigned int v = 0; v < mesh.vertices.size(); ++v)
-        if (on_boundary[v]
-            && !(mesh.has_symmetry
-                 && std::abs(mesh.vertices[v][mesh.symmetry_axis]
-                             - mesh.symmetry_position)
-                      < 1e-9))
-        {
-          const Point<3> old    = mesh.vertices[v];
-          const double   before = worst_corner(v);
-          mesh.vertices[v]      = surface.closest_point(old);
-          if (worst_corner(v) < std::min(0.25 * before, 0.05))
+      BoundaryFit fit;
+      for (bool gained = true; gained && fit.rounds < 4;)
+      {
+        unsigned int held = 0;
+        for (unsigned int v = 0; v < mesh.vertices.size(); ++v)
+          if (on_boundary[v]
+              && !(mesh.has_symmetry
+                   && std::abs(mesh.vertices[v][mesh.symmetry_axis]
+                               - mesh.symmetry_position)
+                        < 1e-9))
           {
-            mesh.vertices[v] = old;
-            held += old.distance(surface.closest_point(old)) > 1e-12;
+            const Point<3> old    = mesh.vertices[v];
+            const Point<3> target = surface.closest_point(old);
+            const double   before = worst_corner(v);
+            mesh.vertices[v]      = target;
+            if (worst_corner(v) < std::min(0.25 * before, 0.05))
+            {
+              mesh.vertices[v] = old;
+              held += old.distance(target) > 1e-12;
+            }
+            else
+              fit.largest_move
+                = std::max(fit.largest_move, old.distance(target));
           }
-          else
-            largest = std::max(largest, old.distance(mesh.vertices[v]));
-        }
-      return {largest, held};
+        fit.worst_scaled_jacobian
+          = smooth_hexahedra(mesh.vertices, mesh.cells, 10);
+        gained   = held > 0 && (fit.rounds == 0 || held < fit.held);
+        fit.held = held;
+        ++fit.rounds;
+      }
+      return fit;
     }
   } // namespace
 
@@ -491,33 +512,16 @@ namespace sulcus
     report.push_back("split into " + std::to_string(result.cells.size())
                      + " hexahedra with "
                      + std::to_string(result.vertices.size()) + " vertices");
-    // A boundary vertex whose move would spoil a thin cell under the
-    // surface may move once the interior vertices have been smoothed away
-    // from it: projection and smoothing alternate while that gains.
-    const auto         fit_start = Clock::now();
-    SurfaceDistance<3> surface;
-    surface.reinit(result.surface);
-    double       moved = 0., worst = 0.;
-    unsigned int held = 0, rounds = 0;
-    for (unsigned int round = 0; round < 4; ++round)
-    {
-      ++rounds;
-      const auto [largest, left] = project_boundary_vertices(result, surface);
-      moved                      = std::max(moved, largest);
-      worst             = smooth_hexahedra(result.vertices, result.cells, 10);
-      const bool gained = round == 0 || left < held;
-      held              = left;
-      if (held == 0 || !gained)
-        break;
-    }
-    report.push_back("boundary edge midpoints and face centres moved onto the "
-                     "input surface, by at most "
-                     + format(moved < 1e-12 ? 0. : moved, 3) + " ("
-                     + std::to_string(held)
-                     + " held back to keep their cells valid)");
+    const auto        fit_start = Clock::now();
+    const BoundaryFit fit       = fit_boundary_to_surface(result);
+    report.push_back(
+      "boundary edge midpoints and face centres moved onto the input "
+      "surface, by at most "
+      + format(fit.largest_move < 1e-12 ? 0. : fit.largest_move, 3) + " ("
+      + std::to_string(fit.held) + " held back to keep their cells valid)");
     report.push_back("interior vertices smoothed: smallest scaled Jacobian "
-                     + format(worst, 3));
-    report.push_back("timing: boundary fit (" + std::to_string(rounds)
+                     + format(fit.worst_scaled_jacobian, 3));
+    report.push_back("timing: boundary fit (" + std::to_string(fit.rounds)
                      + " rounds of projection and smoothing) in "
                      + format(seconds_since(fit_start), 3) + " s");
     return result;

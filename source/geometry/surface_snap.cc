@@ -52,13 +52,30 @@ namespace sulcus
 
     // The cells around each vertex (all of them are there, owned or ghost,
     // for a vertex of an owned cell), and the target of each vertex of an
-    // owned cell's outer face.
-    std::map<unsigned int, std::vector<Cell>> around;
-    std::map<unsigned int, Point<3>>          target, original;
+    // owned cell's outer face. A vertex on the border of two ranks is
+    // counted in the statistics by the lowest rank among the cells with an
+    // outer face at it (every rank sees the same cells there), so that the
+    // counts do not depend on the partition.
+    std::map<unsigned int, std::vector<Cell>>   around;
+    std::map<unsigned int, Point<3>>            target, original;
+    std::map<unsigned int, types::subdomain_id> counted_by;
     for (const auto &cell : tria.active_cell_iterators())
       if (!cell->is_artificial())
+      {
         for (const unsigned int v : cell->vertex_indices())
           around[cell->vertex_index(v)].push_back(cell);
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary()
+              && cell->face(f)->boundary_id() == outer)
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+            {
+              const auto it = counted_by
+                                .emplace(cell->face(f)->vertex_index(v),
+                                         cell->subdomain_id())
+                                .first;
+              it->second = std::min(it->second, cell->subdomain_id());
+            }
+      }
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const unsigned int f : cell->face_indices())
@@ -158,25 +175,9 @@ namespace sulcus
       }
     }
 
-    // A vertex on the border of two ranks' cells is counted by the lowest
-    // rank among the cells with an outer face at it (every rank sees the
-    // same cells there, owned or ghost), so that the counts do not depend
-    // on the partition.
-    const auto counted_here = [&](const unsigned int i)
-    {
-      types::subdomain_id owner = numbers::invalid_subdomain_id;
-      for (const auto &cell : around[i])
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary()
-              && cell->face(f)->boundary_id() == outer)
-            for (const unsigned int v : cell->face(f)->vertex_indices())
-              if (cell->face(f)->vertex_index(v) == i)
-                owner = std::min(owner, cell->subdomain_id());
-      return owner == tria.locally_owned_subdomain();
-    };
     SnapStatistics result;
     for (const auto &[i, p] : target)
-      if (!counted_here(i))
+      if (counted_by[i] != tria.locally_owned_subdomain())
         continue;
       else if (short_of_surface.count(i) == 0)
         ++result.moved;
