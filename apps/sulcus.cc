@@ -14,14 +14,15 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/base/tee_stream.h>
-#include <sulcus/solver/growth_problem.h>
-#include <sulcus/solver/problem_parameters.h>
+#include <sulcus/simulator/problem_parameters.h>
+#include <sulcus/simulator/simulator.h>
 
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -84,44 +85,29 @@ namespace
   }
 
   /**
-   * Set up and run the problem; a numerical failure comes back in
-   * @p failure once the problem (its timers, its MPI objects) is gone.
+   * Set up and run the simulator; a numerical failure comes back in
+   * @p failure once the simulator (its timers, its MPI objects) is gone.
+   * An input error found while running (a mesh file the import refuses) is
+   * rethrown then too, so that the timer does not see an exception in
+   * flight.
    */
   template <int dim>
   void
-  run_problem(const ProblemParameters &parameters,
-              ParameterHandler        &prm,
-              const CommandLine       &cl,
-              const std::string       &output_dir,
-              const bool               root,
-              std::string             &failure)
+  run_simulator(const ProblemParameters &parameters,
+                ParameterHandler        &prm,
+                const CommandLine       &cl,
+                const std::string       &output_dir,
+                const bool               root,
+                std::string             &failure)
   {
-    TeeStream screen(std::cout);
-    if (cl.validate)
+    TeeStream                screen(std::cout);
+    std::exception_ptr       error;
+    std::vector<std::string> report;
     {
-      // Constructing the problem parses the dimension-dependent parameters,
-      // so --validate checks those too; the mesh file is checked after the
-      // problem (and its timer) is gone.
-      {
-        GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
-      }
-      if (parameters.scene.type == SceneParameters::Type::mesh)
-        for (const auto &line :
-             check_mesh_file(parameters.scene.import, MPI_COMM_WORLD))
-          if (root)
-            std::cout << "mesh import: " << line << std::endl;
-      if (root)
-        std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
-      return;
-    }
-
-    // An input error found while running (a mesh file the import refuses)
-    // is rethrown once the problem is destroyed, so that its timer does not
-    // see an exception in flight.
-    std::exception_ptr error;
-    {
-      GrowthProblem<dim> problem(parameters, prm, output_dir, screen);
-      if (root)
+      // Constructing the simulator parses the dimension-dependent
+      // parameters, so --validate checks those too.
+      Simulator<dim> simulator(parameters, prm, output_dir, screen);
+      if (!cl.validate && root)
       {
         std::filesystem::create_directories(output_dir);
         std::ofstream used(output_dir + "/parameters.prm");
@@ -131,10 +117,12 @@ namespace
       MPI_Barrier(MPI_COMM_WORLD);
       try
       {
-        if (cl.mesh_only)
-          problem.write_mesh();
+        if (cl.validate)
+          report = simulator.validate_files();
+        else if (cl.mesh_only)
+          simulator.write_mesh();
         else
-          failure = problem.run();
+          failure = simulator.run();
       }
       catch (const InputError &)
       {
@@ -143,6 +131,12 @@ namespace
     }
     if (error)
       std::rethrow_exception(error);
+    if (cl.validate && root)
+    {
+      for (const auto &line : report)
+        std::cout << "mesh import: " << line << std::endl;
+      std::cout << "sulcus: " << cl.file << " is valid" << std::endl;
+    }
   }
 
 
@@ -157,7 +151,7 @@ namespace
       const bool               root)
   {
     std::string failure;
-    run_problem<dim>(parameters, prm, cl, output_dir, root, failure);
+    run_simulator<dim>(parameters, prm, cl, output_dir, root, failure);
     if (!failure.empty())
       throw NumericalFailure(failure);
   }
@@ -175,6 +169,7 @@ main(int argc, char **argv)
   dealii::ParameterHandler prm;
   ProblemParameters::declare_parameters(prm);
   ParameterReader reader(prm);
+  ProblemParameters::declare_moved_parameters(reader);
   try
   {
     const CommandLine cl = parse_command_line(argc, argv);

@@ -25,6 +25,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/parameter_reader.h>
+#include <sulcus/geometry/initial_refinement.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/morph/disk_map.h>
@@ -180,19 +181,21 @@ namespace
   check_distance()
   {
     ParameterHandler prm;
-    SceneParameters::declare_parameters(prm);
+    Scene<2>::declare_parameters(prm);
+    InitialRefinement::declare_parameters(prm);
+    prm.enter_subsection("Scene");
+    prm.enter_subsection("Ellipsoid");
+    prm.set("Semi-axes", "1, 1");
+    prm.leave_subsection();
+    prm.leave_subsection();
+    const auto scene = Scene<2>::create(prm);
     for (const unsigned int refinements : {2u, 3u, 4u, 5u})
     {
-      SceneParameters sp;
-      sp.semi_axes          = {1., 1.};
-      sp.global_refinements = refinements;
-      sp.cortex_refinements = 0;
-      Scene<2>                                scene(sp);
       parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-      scene.create_coarse_mesh(tria);
+      scene->create_coarse_mesh(tria);
       tria.refine_global(refinements);
       SurfaceDistance<2> distance;
-      distance.reinit(tria, scene.outer_surface_ids());
+      distance.reinit(tria, scene->outer_surface_ids());
       double worst_brute = 0., worst_exact = 0.;
       for (unsigned int i = 0; i < 200; ++i)
       {
@@ -384,8 +387,7 @@ namespace
       }
       tria.prepare_coarsening_and_refinement();
       refine_with_transfer<dim>(tria,
-                                dof_handler,
-                                pointers,
+                                {{&dof_handler, pointers}},
                                 [&]() { dof_handler.distribute_dofs(fe); });
       for (unsigned int k = 0; k < 3; ++k)
       {

@@ -128,9 +128,17 @@ namespace sulcus
         if (rest.empty())
           fail(first_line, "'subsection' without a name");
         if (!prm.subsection_path_exists({rest}))
+        {
+          const auto to = moved.find(join_path(stack, rest));
+          if (to != moved.end())
+            fail(first_line,
+                 "subsection '" + to->first
+                   + "' has moved: its entries are now in subsection '"
+                   + to->second + "'");
           fail(first_line,
                "unknown subsection '" + join_path(stack, rest)
                  + "' (sulcus --print-parameters lists all)");
+        }
         prm.enter_subsection(rest);
         stack.push_back(rest);
         stack_lines.push_back(first_line);
@@ -168,6 +176,10 @@ namespace sulcus
         }
         catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
         {
+          const auto to = moved.find(path);
+          if (to != moved.end())
+            fail(first_line,
+                 "entry '" + path + "' has moved to '" + to->second + "'");
           fail(first_line,
                "unknown entry '" + path
                  + "' (sulcus --print-parameters lists all)");
@@ -221,6 +233,15 @@ namespace sulcus
                       (line == 0 ? "(default of '" + error.entry_path() + "') "
                                  : std::string())
                         + error.message());
+  }
+
+
+
+  void
+  ParameterReader::add_moved(const std::string &old_path,
+                             const std::string &new_path)
+  {
+    moved[old_path] = new_path;
   }
 
 

@@ -2,10 +2,10 @@
 #include <sulcus/base/wall_clock.h>
 #include <sulcus/geometry/mesh_import.h>
 #include <sulcus/geometry/mesh_quality.h>
-#include <sulcus/geometry/surface_checks.h>
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/geometry/tet_mesh.h>
 #include <sulcus/geometry/tet_mesher.h>
+#include <sulcus/surface/surface_checks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,8 @@ namespace sulcus
 {
   namespace
   {
-    const char *const section = "Mesh import";
+    /** Where the imported brain scene declares these parameters. */
+    const char *const section = "Scene/Mesh";
 
     std::string
     path(const std::string &entry)
@@ -201,15 +202,12 @@ namespace sulcus
     ClosedSurface
     checked_surface(const MeshImportParameters &prm)
     {
-      const SurfaceMesh   input = read_surface(prm.file);
-      SurfaceCheckOptions options;
-      options.repair_non_manifold    = prm.repair_non_manifold;
-      options.keep_largest           = prm.keep_largest;
-      options.min_component_fraction = prm.min_component_fraction;
+      const SurfaceMesh    input   = read_surface(prm.file);
+      SurfaceRepairOptions options = prm.repair;
       options.repair_hint = "set 'Repair non-manifold edges = true' in "
-                            "subsection Mesh import to drop the extra faces";
+                            "subsection Scene/Mesh to drop the extra faces";
       options.keep_hint   = "set 'Keep largest component = true' in subsection "
-                            "Mesh import to mesh the largest";
+                            "Scene/Mesh to mesh the largest";
       ClosedSurface surface = check_closed_surface(input, prm.file, options);
       surface.report.insert(surface.report.begin(),
                             "read " + std::to_string(input.vertices.size())
@@ -295,7 +293,17 @@ namespace sulcus
   void
   MeshImportParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection(section);
+    prm.declare_entry("File",
+                      "",
+                      Patterns::Anything(),
+                      "A closed brain surface (.off, .ply, .stl, .obj, .vtk, "
+                      ".vtu) that is filled with graded hexahedra, or a "
+                      "tetrahedral volume mesh (.msh Gmsh 2.2 or 4.1, ASCII "
+                      "or binary; .mesh Medit or Netgen neutral, .neu; .vtk "
+                      "or .vtu with tetrahedra) that is split into "
+                      "hexahedra. $NAME and ${NAME} are replaced by "
+                      "environment variables, e.g. ${SULCUS_DATA_DIR}/"
+                      "yin2025/Human_wk23_whole.off.");
     prm.declare_entry("Unit scale",
                       "1",
                       Patterns::Double(0.),
@@ -374,36 +382,36 @@ namespace sulcus
                       Patterns::Double(0.),
                       "Largest distance of the meshed surface from the input "
                       "surface, as a fraction of the surface cell size.");
-    prm.leave_subsection();
   }
 
 
 
   void
-  MeshImportParameters::parse_parameters(ParameterHandler  &prm,
-                                         const std::string &mesh_file)
+  MeshImportParameters::parse_parameters(ParameterHandler &prm)
   {
-    file = expand_variables(mesh_file, "Scene/Mesh file");
-    prm.enter_subsection(section);
-    unit_scale             = prm.get_double("Unit scale");
-    centre                 = prm.get_bool("Centre");
-    const std::string axis = prm.get("Normalisation axis");
-    normalisation_axis     = axis == "none" ? -1 : axis[0] - 'x';
-    const std::string name = prm.get("Model");
-    model                  = name == "left half"    ? Model::left_half
-                             : name == "right half" ? Model::right_half
-                                                    : Model::whole;
-    symmetry_axis          = prm.get("Symmetry axis")[0] - 'x';
-    symmetry_position      = prm.get_double("Symmetry plane position");
-    repair_non_manifold    = prm.get_bool("Repair non-manifold edges");
-    keep_largest           = prm.get_bool("Keep largest component");
-    min_component_fraction = prm.get_double("Minimum component fraction");
-    surface_cell_size      = prm.get_double("Surface cell size");
-    interior_cell_size     = prm.get_double("Interior cell size");
-    fine_band              = prm.get_double("Fine band depth");
-    grading                = prm.get_double("Size grading");
-    surface_accuracy       = prm.get_double("Surface accuracy");
-    prm.leave_subsection();
+    const std::string mesh_file = prm.get("File");
+    if (mesh_file.empty())
+      throw InputError(path("File"), "Scene/Type = mesh needs a mesh File");
+    file                       = expand_variables(mesh_file, path("File"));
+    unit_scale                 = prm.get_double("Unit scale");
+    centre                     = prm.get_bool("Centre");
+    const std::string axis     = prm.get("Normalisation axis");
+    normalisation_axis         = axis == "none" ? -1 : axis[0] - 'x';
+    const std::string name     = prm.get("Model");
+    model                      = name == "left half"    ? Model::left_half
+                                 : name == "right half" ? Model::right_half
+                                                        : Model::whole;
+    symmetry_axis              = prm.get("Symmetry axis")[0] - 'x';
+    symmetry_position          = prm.get_double("Symmetry plane position");
+    repair.repair_non_manifold = prm.get_bool("Repair non-manifold edges");
+    repair.keep_largest_only   = prm.get_bool("Keep largest component");
+    repair.min_component_fraction
+      = prm.get_double("Minimum component fraction");
+    surface_cell_size  = prm.get_double("Surface cell size");
+    interior_cell_size = prm.get_double("Interior cell size");
+    fine_band          = prm.get_double("Fine band depth");
+    grading            = prm.get_double("Size grading");
+    surface_accuracy   = prm.get_double("Surface accuracy");
 
     if (!(unit_scale > 0.))
       throw InputError(path("Unit scale"), "the unit scale must be positive");

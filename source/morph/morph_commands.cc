@@ -10,8 +10,8 @@
 #include <sulcus/morph/morph_commands.h>
 #include <sulcus/morph/surface_render.h>
 #include <sulcus/morph/surface_statistics.h>
-#include <sulcus/morph/triangle_mesh.h>
 #include <sulcus/morph/vertex_field_output.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <sys/resource.h>
 

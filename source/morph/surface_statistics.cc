@@ -1,7 +1,7 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/wall_clock.h>
-#include <sulcus/geometry/convex_hull.h>
 #include <sulcus/morph/surface_statistics.h>
+#include <sulcus/surface/convex_hull.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/vertex_field_output.h>
-#include <sulcus/output/surface_writer.h>
+#include <sulcus/surface/surface_writer.h>
 
 #include <algorithm>
 #include <cstdio>

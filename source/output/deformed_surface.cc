@@ -1,9 +1,9 @@
 #include <deal.II/base/mpi.h>
 
-#include <sulcus/geometry/convex_hull.h>
-#include <sulcus/geometry/triangle_intersections.h>
 #include <sulcus/output/deformed_surface.h>
-#include <sulcus/output/surface_writer.h>
+#include <sulcus/surface/convex_hull.h>
+#include <sulcus/surface/surface_writer.h>
+#include <sulcus/surface/triangle_intersections.h>
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,5 +1,6 @@
 #include <sulcus/output/statistics.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sulcus
@@ -51,13 +52,24 @@ namespace sulcus
 
 
   void
-  Statistics::add_row(const std::vector<double> &values)
+  Statistics::add_row(const StatisticsRow &row)
   {
+    const auto &names = columns();
+    for (const auto &entry : row)
+      if (std::find(names.begin(), names.end(), entry.first) == names.end())
+        throw std::logic_error("statistics column '" + entry.first
+                               + "' is not one of Statistics::columns()");
     if (!is_active)
       return;
     out.precision(12);
-    for (unsigned int i = 0; i < values.size(); ++i)
-      out << (i == 0 ? "" : ",") << values[i];
+    for (unsigned int i = 0; i < names.size(); ++i)
+    {
+      if (i > 0)
+        out << ',';
+      const auto value = row.find(names[i]);
+      if (value != row.end())
+        out << value->second;
+    }
     out << std::endl;
   }
 } // namespace sulcus

@@ -23,23 +23,38 @@ namespace sulcus
 
   template <int dim>
   bool
-  NeoHookeanGrowth<dim>::evaluate(const Tensor<2, dim>    &F_in,
+  NeoHookeanGrowth<dim>::evaluate(const Tensor<2, dim>    &F,
                                   const GrowthTensor<dim> &G,
                                   const double             mu,
                                   const double             kappa,
                                   const bool               need_tangent,
                                   MaterialResponse<dim>   &out)
   {
-    const Tensor<2, 3> Gi = embed<dim>(G.inverse(), 1.);
+    return evaluate(
+      F, G.inverse(), G.determinant(), mu, kappa, need_tangent, out);
+  }
+
+
+
+  template <int dim>
+  bool
+  NeoHookeanGrowth<dim>::evaluate(const Tensor<2, dim>  &F_in,
+                                  const Tensor<2, dim>  &G_inverse,
+                                  const double           detG,
+                                  const double           mu,
+                                  const double           kappa,
+                                  const bool             need_tangent,
+                                  MaterialResponse<dim> &out)
+  {
+    const Tensor<2, 3> Gi = embed<dim>(G_inverse, 1.);
     const Tensor<2, 3> A  = embed<dim>(F_in, 1.) * Gi;
     const double       J  = determinant(A);
     if (!(J > 0.) || !std::isfinite(J))
       return false;
-    const double       detG = G.determinant();
-    const Tensor<2, 3> Ai   = invert(A); // A⁻¹, so A⁻ᵀ_ij = Ai[j][i]
-    const double       I1   = scalar_product(A, A);
-    const double       a    = mu * std::pow(J, -2. / 3.);
-    const double       b    = kappa * J * (J - 1.);
+    const Tensor<2, 3> Ai = invert(A); // A⁻¹, so A⁻ᵀ_ij = Ai[j][i]
+    const double       I1 = scalar_product(A, A);
+    const double       a  = mu * std::pow(J, -2. / 3.);
+    const double       b  = kappa * J * (J - 1.);
 
     out.J_A    = J;
     out.energy = detG

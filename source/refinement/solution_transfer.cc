@@ -3,48 +3,58 @@
 
 #include <sulcus/refinement/solution_transfer.h>
 
+#include <memory>
+
 namespace sulcus
 {
   template <int dim>
   void
-  refine_with_transfer(
-    parallel::distributed::Triangulation<dim>          &tria,
-    const DoFHandler<dim>                              &dof_handler,
-    const std::vector<TrilinosWrappers::MPI::Vector *> &vectors,
-    const std::function<void()>                        &rebuild)
+  refine_with_transfer(parallel::distributed::Triangulation<dim>  &tria,
+                       const std::vector<TransferredVectors<dim>> &fields,
+                       const std::function<void()>                &rebuild)
   {
-    using Vector = TrilinosWrappers::MPI::Vector;
-    // The transfer reads values of ghost cells: it needs ghosted inputs.
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    std::vector<Vector>         ghosted(vectors.size());
-    std::vector<const Vector *> inputs;
-    for (unsigned int i = 0; i < vectors.size(); ++i)
-    {
-      ghosted[i].reinit(dof_handler.locally_owned_dofs(),
-                        relevant,
-                        tria.get_communicator());
-      ghosted[i] = *vectors[i];
-      inputs.push_back(&ghosted[i]);
-    }
+    using Vector        = TrilinosWrappers::MPI::Vector;
+    using Transfer      = parallel::distributed::SolutionTransfer<dim, Vector>;
+    const MPI_Comm comm = tria.get_communicator();
 
-    parallel::distributed::SolutionTransfer<dim, Vector> transfer(dof_handler);
-    transfer.prepare_for_coarsening_and_refinement(inputs);
+    // The transfer reads values of ghost cells: it needs ghosted inputs.
+    std::vector<std::vector<Vector>>       ghosted(fields.size());
+    std::vector<std::unique_ptr<Transfer>> transfers;
+    for (unsigned int f = 0; f < fields.size(); ++f)
+    {
+      const DoFHandler<dim> &dofs = *fields[f].dof_handler;
+      IndexSet               relevant;
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      std::vector<const Vector *> inputs;
+      ghosted[f].resize(fields[f].vectors.size());
+      for (unsigned int i = 0; i < fields[f].vectors.size(); ++i)
+      {
+        ghosted[f][i].reinit(dofs.locally_owned_dofs(), relevant, comm);
+        ghosted[f][i] = *fields[f].vectors[i];
+        inputs.push_back(&ghosted[f][i]);
+      }
+      transfers.push_back(std::make_unique<Transfer>(dofs));
+      transfers.back()->prepare_for_coarsening_and_refinement(inputs);
+    }
     tria.execute_coarsening_and_refinement();
     rebuild();
 
-    std::vector<Vector>   fresh(vectors.size());
-    std::vector<Vector *> outputs;
-    for (auto &v : fresh)
+    for (unsigned int f = 0; f < fields.size(); ++f)
     {
-      v.reinit(dof_handler.locally_owned_dofs(), tria.get_communicator());
-      outputs.push_back(&v);
-    }
-    transfer.interpolate(outputs);
-    for (unsigned int i = 0; i < vectors.size(); ++i)
-    {
-      vectors[i]->reinit(fresh[i]);
-      *vectors[i] = fresh[i];
+      const auto           &vectors = fields[f].vectors;
+      std::vector<Vector>   fresh(vectors.size());
+      std::vector<Vector *> outputs;
+      for (auto &v : fresh)
+      {
+        v.reinit(fields[f].dof_handler->locally_owned_dofs(), comm);
+        outputs.push_back(&v);
+      }
+      transfers[f]->interpolate(outputs);
+      for (unsigned int i = 0; i < vectors.size(); ++i)
+      {
+        vectors[i]->reinit(fresh[i]);
+        *vectors[i] = fresh[i];
+      }
     }
   }
 
@@ -52,12 +62,10 @@ namespace sulcus
 
   template void
   refine_with_transfer<2>(parallel::distributed::Triangulation<2> &,
-                          const DoFHandler<2> &,
-                          const std::vector<TrilinosWrappers::MPI::Vector *> &,
+                          const std::vector<TransferredVectors<2>> &,
                           const std::function<void()> &);
   template void
   refine_with_transfer<3>(parallel::distributed::Triangulation<3> &,
-                          const DoFHandler<3> &,
-                          const std::vector<TrilinosWrappers::MPI::Vector *> &,
+                          const std::vector<TransferredVectors<3>> &,
                           const std::function<void()> &);
 } // namespace sulcus

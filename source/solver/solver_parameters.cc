@@ -104,12 +104,7 @@ namespace sulcus
   void
   StepParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time stepping");
-    prm.declare_entry("End time",
-                      "1",
-                      Patterns::Double(0.),
-                      "Grow from t = 0 to this t (schedules are defined on "
-                      "[0, 1]).");
+    prm.enter_subsection("Time integration");
     prm.declare_entry("Initial step", "0.02", Patterns::Double(0.), "Δt₀.");
     prm.declare_entry("Minimum step",
                       "1e-5",
@@ -130,12 +125,6 @@ namespace sulcus
                       Patterns::Integer(0, 100),
                       "Consecutive halvings of Δt before the run stops "
                       "with exit code 3.");
-    prm.declare_entry("Viscosity",
-                      "0",
-                      Patterns::Double(0.),
-                      "η of the pseudo-viscous regularisation (η/Δt) "
-                      "M (u - u_n), in units of μ t / L²; the dissipated "
-                      "energy is reported in statistics.csv.");
     prm.leave_subsection();
   }
 
@@ -144,26 +133,22 @@ namespace sulcus
   void
   StepParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time stepping");
-    end_time      = prm.get_double("End time");
+    prm.enter_subsection("Time integration");
     initial_step  = prm.get_double("Initial step");
     minimum_step  = prm.get_double("Minimum step");
     maximum_step  = prm.get_double("Maximum step");
     growth_factor = prm.get_double("Step growth factor");
     easy_newton   = prm.get_integer("Easy Newton iterations");
     max_cutbacks  = prm.get_integer("Max cutbacks");
-    viscosity     = prm.get_double("Viscosity");
     prm.leave_subsection();
-    if (!(end_time > 0.))
-      throw InputError("Time stepping/End time", "the end time must be > 0");
     if (!(initial_step > 0.))
-      throw InputError("Time stepping/Initial step",
+      throw InputError("Time integration/Initial step",
                        "the initial step must be > 0");
     if (minimum_step > initial_step)
-      throw InputError("Time stepping/Minimum step",
+      throw InputError("Time integration/Minimum step",
                        "the minimum step exceeds the initial step");
     if (maximum_step < initial_step)
-      throw InputError("Time stepping/Maximum step",
+      throw InputError("Time integration/Maximum step",
                        "the maximum step is smaller than the initial step");
   }
 
@@ -224,40 +209,6 @@ namespace sulcus
     max_iterations        = prm.get_integer("Max iterations");
     aggregation_threshold = prm.get_double("AMG aggregation threshold");
     smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
-    prm.leave_subsection();
-  }
-
-
-
-  void
-  OutputParameters::declare_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Output");
-    prm.declare_entry("Interval",
-                      "0.1",
-                      Patterns::Double(0.),
-                      "Write the solution and the surface each time t "
-                      "passes a multiple of this (0: only at the end).");
-    prm.declare_entry("Write solution", "true", Patterns::Bool(), "");
-    prm.declare_entry("Write surface", "true", Patterns::Bool(), "");
-    prm.declare_entry("Write PNG",
-                      "true",
-                      Patterns::Bool(),
-                      "2D: draw the final outline to surface-final.png with "
-                      "gnuplot (skipped with a note if gnuplot is absent).");
-    prm.leave_subsection();
-  }
-
-
-
-  void
-  OutputParameters::parse_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Output");
-    interval       = prm.get_double("Interval");
-    write_solution = prm.get_bool("Write solution");
-    write_surface  = prm.get_bool("Write surface");
-    write_png      = prm.get_bool("Write PNG");
     prm.leave_subsection();
   }
 } // namespace sulcus

@@ -61,10 +61,19 @@ namespace sulcus
     const std::string &
     file_name() const;
 
+    /**
+     * Name a parameter that has moved: a file that still sets the entry
+     * (or opens the subsection) @p old_path gets an error that names
+     * @p new_path, instead of "unknown entry".
+     */
+    void
+    add_moved(const std::string &old_path, const std::string &new_path);
+
   private:
     dealii::ParameterHandler           &prm;
     std::string                         file;
     std::map<std::string, unsigned int> entry_lines;
+    std::map<std::string, std::string>  moved;
   };
 } // namespace sulcus
 

@@ -6,6 +6,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria_description.h>
 
+#include <sulcus/surface/repair_options.h>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -16,7 +18,7 @@ namespace sulcus
 
   /**
    * How a mesh file becomes the coarse mesh of a scene (parameter
-   * subsection "Mesh import"): units, centring and normalisation, which part
+   * subsection "Scene/Mesh"): units, centring and normalisation, which part
    * of the brain is modelled, how defects are treated, and the cell sizes of
    * the volume mesh filled into a surface.
    */
@@ -29,29 +31,31 @@ namespace sulcus
       right_half
     };
 
+    /** Declare the entries in the current subsection (Scene/Mesh). */
     static void
     declare_parameters(ParameterHandler &prm);
 
-    /** @p file is the value of Scene/Mesh file, with $VARIABLES expanded. */
+    /**
+     * Parse them from the current subsection; the File has its $VARIABLES
+     * expanded.
+     */
     void
-    parse_parameters(ParameterHandler &prm, const std::string &file);
+    parse_parameters(ParameterHandler &prm);
 
     std::string file;
     double      unit_scale = 1.;
     bool        centre     = true;
     /** Axis whose half-extent becomes the unit length; -1: none. */
-    int          normalisation_axis     = 0;
-    Model        model                  = Model::whole;
-    unsigned int symmetry_axis          = 0;
-    double       symmetry_position      = 0.;
-    bool         repair_non_manifold    = false;
-    bool         keep_largest           = false;
-    double       min_component_fraction = 0.05;
-    double       surface_cell_size      = 0.1;
-    double       interior_cell_size     = 0.3;
-    double       fine_band              = 0.1;
-    double       grading                = 0.5;
-    double       surface_accuracy       = 0.1;
+    int                  normalisation_axis = 0;
+    Model                model              = Model::whole;
+    unsigned int         symmetry_axis      = 0;
+    double               symmetry_position  = 0.;
+    SurfaceRepairOptions repair;
+    double               surface_cell_size  = 0.1;
+    double               interior_cell_size = 0.3;
+    double               fine_band          = 0.1;
+    double               grading            = 0.5;
+    double               surface_accuracy   = 0.1;
   };
 
   /**

@@ -1,221 +1,154 @@
 #ifndef sulcus_geometry_scene_h
 #define sulcus_geometry_scene_h
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <sulcus/geometry/mesh_import.h>
-#include <sulcus/physics/cortical_profile.h>
+#include <sulcus/base/plugins.h>
+#include <sulcus/geometry/boundary_ids.h>
 
-#include <array>
 #include <memory>
-
-namespace sulcus
-{
-  class SurfaceSnap;
-  template <int dim>
-  class SurfaceDistance;
-} // namespace sulcus
-
+#include <optional>
 #include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace sulcus
 {
   using namespace dealii;
 
-  /** Boundary ids used by all scenes. */
-  namespace BoundaryId
+  template <int dim>
+  class SurfaceDistance;
+
+  /** The mirror plane x_axis = position of a half brain. */
+  struct SymmetryPlane
   {
-    /** The outer (growing) surface: the brain's pial surface. */
-    constexpr types::boundary_id outer = 0;
-    /** The bottom of a layer-on-substrate block. */
-    constexpr types::boundary_id bottom = 1;
-    /** Lateral sides of a block: x-, x+, y-, y+ are 2, 3, 4, 5. */
-    constexpr types::boundary_id side_first = 2;
-    /** The cut face of a half brain: a symmetry (sliding) plane. */
-    constexpr types::boundary_id symmetry = 6;
-  } // namespace BoundaryId
-
-  /**
-   * The parameters of the built-in scenes. Dimension independent, so that
-   * they can be read before the dimension is known.
-   */
-  struct SceneParameters
-  {
-    enum class Type
-    {
-      ellipsoid,
-      layer,
-      box,
-      mesh
-    };
-    enum class Lateral
-    {
-      periodic,
-      sliding
-    };
-
-    static void
-    declare_parameters(ParameterHandler &prm);
-
-    void
-    parse_parameters(ParameterHandler &prm, unsigned int dim);
-
-    Type                 type = Type::ellipsoid;
-    std::vector<double>  semi_axes;
-    MeshImportParameters import;
-    double               layer_width         = 1.;
-    double               layer_depth         = 0.5;
-    Lateral              lateral             = Lateral::periodic;
-    unsigned int         global_refinements  = 3;
-    unsigned int         cortex_refinements  = 2;
-    double               cortex_depth_factor = 2.;
+    unsigned int axis     = 0;
+    double       position = 0.;
   };
 
   /**
-   * A built-in geometry with its boundary conditions (DESIGN.md §1,
-   * "Scene"):
+   * The geometry of a run and its boundary conditions, as ASPECT's
+   * GeometryModel::Interface: the coarse mesh with its manifolds and
+   * boundary ids, a length scale, the supports that remove rigid-body
+   * motion or hold the body, and what the statistics need to know of the
+   * outer surface. Each scene is one class in geometry/scenes/, registered
+   * with SULCUS_REGISTER_SCENE under the name that `Scene/Type` selects,
+   * declaring and parsing its own subsection `Scene/<Name>`.
    *
-   * - "ellipsoid": a free body, the ellipse (2D, plane strain) or
-   *   ellipsoid (3D) with the given semi-axes; a disk or ball when they are
-   *   equal. Its boundary is the outer surface; rigid-body motion is
-   *   removed by the statically determinate 3-2-1 (2D: 2-1) point
-   *   constraints, which react with zero force to the self-equilibrated
-   *   growth load.
-   * - "layer": a block [-W/2, W/2]^(dim-1) × [-D, 0] whose top is the
-   *   outer surface, clamped at the bottom, with periodic or sliding
-   *   (zero normal displacement) lateral sides. This is the verification
-   *   case of a growing film on a substrate.
-   *
-   * - "mesh": a brain read from a file (3D only, see import_mesh()): a free
-   *   body held by 3-2-1 point constraints like the ellipsoid, or a half
-   *   brain whose cut face slides on the symmetry plane, the remaining
-   *   rigid motions (in-plane translations and the rotation about the
-   *   plane normal) removed by point constraints on that face. Boundary
-   *   vertices created by refinement are moved onto the input surface.
-   *
-   * A scene models only what it needs: the 2D scenes are plane-strain
-   * cross-sections, not thin 3D slabs.
+   * The outer (growing) surface has BoundaryId::outer. A scene models only
+   * what it needs: the 2D scenes are plane-strain cross-sections, not thin
+   * 3D slabs.
    */
-  /**
-   * Distances between the meshed outer boundary and the input surface of an
-   * imported brain (Scene::distance_to_input).
-   */
-  struct BoundaryFidelity
-  {
-    /** Largest and mean distance of a boundary vertex from the input. */
-    double boundary_max = 0., boundary_mean = 0.;
-    /** Largest and mean distance of an input vertex from the boundary. */
-    double input_max = 0., input_mean = 0.;
-    /** The boundary vertex and the input vertex farthest off. */
-    Point<3> boundary_worst, input_worst;
-  };
-
-
-
   template <int dim>
   class Scene
   {
   public:
-    explicit Scene(const SceneParameters &parameters);
-
-    /** Coarse mesh with manifolds and boundary ids. */
-    void
-    create_coarse_mesh(parallel::distributed::Triangulation<dim> &tria) const;
+    virtual ~Scene() = default;
 
     /**
-     * Global refinement, then extra refinement of the cells within
-     * (factor × h(0) + cell diameter) of the outer surface.
+     * Declare `Scene/Type` and every registered scene's subsection (for all
+     * dimensions).
      */
-    void
-    refine_initial_mesh(parallel::distributed::Triangulation<dim> &tria,
-                        const CorticalProfile &profile) const;
+    static void
+    declare_parameters(ParameterHandler &prm);
+
+    /** The scene that `Scene/Type` names, its parameters parsed. */
+    static std::unique_ptr<Scene<dim>>
+    create(ParameterHandler &prm);
 
     /**
-     * For an imported brain: move the outer boundary vertices onto the
-     * input surface where that keeps the cells valid (after refinement; see
-     * SurfaceSnap). Nothing for the built-in scenes, whose manifolds place
-     * new points exactly.
+     * Read the scene's own parameters; @p prm is at the top level. An
+     * InputError names the entry if a value does not fit (for example an
+     * ellipsoid with the wrong number of semi-axes for the dimension).
      */
-    void
-    fit_to_surface(parallel::distributed::Triangulation<dim> &tria) const;
+    virtual void
+    parse_parameters(ParameterHandler &prm)
+      = 0;
+
+    /** Build the coarse mesh with manifolds and boundary ids. */
+    virtual void
+    create_coarse_mesh(parallel::distributed::Triangulation<dim> &tria)
+      = 0;
 
     /**
-     * For an imported brain: the two halves of the Hausdorff distance
-     * between the outer boundary @p boundary and the input surface, sampled
-     * at vertices, with their means and where the maxima are (so that a
-     * distance that does not fall under refinement can be traced to the
-     * feature that holds it). Zero for built-in scenes.
+     * After refinement: move new outer boundary vertices where the scene's
+     * true surface is, if its manifolds do not already place them there
+     * (an imported brain snaps them onto the input surface).
      */
-    BoundaryFidelity
-    distance_to_input(const Triangulation<dim>   &tria,
-                      const SurfaceDistance<dim> &boundary) const;
+    virtual void
+    fit_to_surface(parallel::distributed::Triangulation<dim> &tria);
+
+    /**
+     * Lines that say what building the mesh did (the import report, the
+     * fit of refined boundaries), printed as "mesh import: ..."; the
+     * distances between the meshed boundary @p boundary and the scene's
+     * true surface where they can differ.
+     */
+    virtual std::vector<std::string>
+    mesh_report(const Triangulation<dim>   &tria,
+                const SurfaceDistance<dim> &boundary) const;
+
+    /**
+     * Check the files the scene reads without building anything
+     * (`sulcus --validate`); returns report lines.
+     */
+    virtual std::vector<std::string>
+    validate_files(MPI_Comm comm) const;
+
+    /** What an error in the mesh should name (a file, or "Scene"). */
+    virtual std::string
+    mesh_source() const;
+
+    /**
+     * Add the scene's displacement constraints (periodicity, a clamped
+     * bottom, sliding sides or symmetry plane, rigid-body point supports)
+     * to @p constraints, which already holds the hanging-node constraints.
+     * Not const: point supports remember the vertices they chose.
+     */
+    virtual void
+    add_displacement_constraints(const DoFHandler<dim>     &dof_handler,
+                                 AffineConstraints<double> &constraints)
+      = 0;
+
+    /** A length scale of the scene (its largest semi-axis or its depth). */
+    virtual double
+    length_scale() const = 0;
+
+    /** False for the open top surface of a layer block. */
+    virtual bool
+    has_closed_surface() const;
+
+    /**
+     * Whether the whole boundary is given a displacement (the box of the
+     * manufactured solutions), so that only a prescribed solution can
+     * drive it.
+     */
+    virtual bool
+    constrains_whole_boundary() const;
+
+    /**
+     * A half brain's symmetry plane (statistics then mirror the surface to
+     * measure the whole brain); none by default.
+     */
+    virtual std::optional<SymmetryPlane>
+    symmetry_plane() const;
 
     /** Boundary ids that form the outer (growing) surface. */
     std::set<types::boundary_id>
     outer_surface_ids() const;
-
-    /**
-     * Add the scene's displacement constraints (periodicity, clamped
-     * bottom, sliding sides, rigid-body point constraints) to
-     * @p constraints, which already holds the hanging-node constraints.
-     */
-    void
-    add_displacement_constraints(const DoFHandler<dim>     &dof_handler,
-                                 AffineConstraints<double> &constraints) const;
-
-    /** A length scale of the scene (the largest semi-axis or the depth). */
-    double
-    length_scale() const;
-
-    /** False for the open top surface of the layer block. */
-    bool
-    has_closed_surface() const;
-
-    const SceneParameters &
-    parameters() const;
-
-    /**
-     * For a half brain: true, with the axis and position of its symmetry
-     * plane (statistics then mirror the surface to measure the whole brain).
-     */
-    bool
-    symmetry_plane(unsigned int &axis, double &position) const;
-
-    /** What the mesh import did (empty for built-in scenes). */
-    const std::vector<std::string> &
-    mesh_report() const;
-
-  private:
-    void
-    create_imported_mesh(parallel::distributed::Triangulation<dim> &tria) const;
-
-    /**
-     * The mesh vertex nearest to @p target the first time it is asked for
-     * (and again only once that vertex has gone).
-     */
-    Point<dim>
-    pinned_vertex(const DoFHandler<dim> &dof_handler,
-                  const Point<dim>      &target) const;
-
-    SceneParameters prm;
-    /** Targets of the point constraints and the vertices chosen for them. */
-    mutable std::vector<std::pair<Point<dim>, Point<dim>>> pins;
-    /** Filled by create_coarse_mesh() for an imported mesh. */
-    mutable std::vector<std::string>           report;
-    mutable bool                               has_symmetry      = false;
-    mutable unsigned int                       symmetry_axis     = 0;
-    mutable double                             symmetry_position = 0.;
-    mutable double                             imported_length   = 1.;
-    mutable Point<dim>                         imported_centre;
-    mutable Tensor<1, dim>                     imported_half_extent;
-    mutable std::shared_ptr<const SurfaceSnap> snapper;
   };
 } // namespace sulcus
+
+/**
+ * Register the scene class template @p Class as `Scene/Type = name`; its
+ * subsection is its own business (declared by Class::declare_parameters).
+ */
+#define SULCUS_REGISTER_SCENE(Class, name, description) \
+  SULCUS_REGISTER_PLUGIN(::sulcus::Scene, Class, name, description, 0)
 
 #endif

@@ -4,7 +4,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
-#include <sulcus/geometry/surface_mesh.h>
+#include <sulcus/surface/surface_mesh.h>
 
 #include <string>
 

@@ -6,7 +6,7 @@
 #include <sulcus/base/wall_clock.h>
 #include <sulcus/morph/curvature.h>
 #include <sulcus/morph/surface_statistics.h>
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <map>
 #include <memory>

@@ -3,7 +3,7 @@
 
 #include <deal.II/base/tensor.h>
 
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 #include <deal.II/base/point.h>
 
 #include <sulcus/morph/fixed_pattern_solver.h>
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <array>
 #include <complex>

@@ -1,8 +1,8 @@
 #ifndef sulcus_morph_disk_topology_h
 #define sulcus_morph_disk_topology_h
 
-#include <sulcus/geometry/surface_mesh.h>
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/surface_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <string>
 #include <vector>

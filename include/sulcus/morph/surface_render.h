@@ -1,7 +1,7 @@
 #ifndef sulcus_morph_surface_render_h
 #define sulcus_morph_surface_render_h
 
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 #ifndef sulcus_morph_surface_statistics_h
 #define sulcus_morph_surface_statistics_h
 
-#include <sulcus/morph/triangle_mesh.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <string>
 #include <vector>

@@ -4,8 +4,8 @@
 #include <deal.II/base/tensor.h>
 
 #include <sulcus/morph/surface_statistics.h>
-#include <sulcus/morph/triangle_mesh.h>
-#include <sulcus/output/surface_writer.h>
+#include <sulcus/surface/surface_writer.h>
+#include <sulcus/surface/triangle_mesh.h>
 
 #include <string>
 #include <vector>

@@ -2,20 +2,26 @@
 #define sulcus_output_statistics_h
 
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace sulcus
 {
+  /** Values of the statistics columns of one row, by column name. */
+  using StatisticsRow = std::map<std::string, double>;
+
   /**
-   * statistics.csv (DESIGN.md §2): one row per accepted growth step, the
-   * header first. Columns are fixed at construction; values are written
-   * with 12 significant digits so that runs can be compared to 1e-8.
+   * statistics.csv: one row per postprocessed step, the header first. The
+   * columns and their order are a contract that scripts rely on
+   * (doc/architecture.md); values are written with 12 significant digits
+   * so that runs can be compared to 1e-8, and a column that was not
+   * computed for a row is left empty.
    */
   class Statistics
   {
   public:
-    /** The contract columns followed by sulcus' own. */
+    /** The columns, in their order. */
     static const std::vector<std::string> &
     columns();
 
@@ -23,9 +29,9 @@ namespace sulcus
     void
     open(const std::string &filename, bool active);
 
-    /** Append a row; @p values in the order of columns(). */
+    /** Append a row; every name in @p row must be one of columns(). */
     void
-    add_row(const std::vector<double> &values);
+    add_row(const StatisticsRow &row);
 
   private:
     std::ofstream out;

@@ -64,6 +64,22 @@ namespace sulcus
              double                   kappa,
              bool                     need_tangent,
              MaterialResponse<dim>   &out);
+
+    /**
+     * The same for a general inelastic part given by its inverse
+     * @p G_inverse and determinant @p det_G, A = F @p G_inverse: the
+     * growth of a stage that starts from a pre-strained state
+     * (MaterialPoints). @p G_inverse must not couple the plane of a 2D
+     * body with its normal, which holds for every dim×dim tensor.
+     */
+    static bool
+    evaluate(const Tensor<2, dim>  &F,
+             const Tensor<2, dim>  &G_inverse,
+             double                 det_G,
+             double                 mu,
+             double                 kappa,
+             bool                   need_tangent,
+             MaterialResponse<dim> &out);
   };
 } // namespace sulcus
 

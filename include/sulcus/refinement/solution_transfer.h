@@ -12,24 +12,31 @@ namespace sulcus
 {
   using namespace dealii;
 
+  /** Vectors of one DoFHandler that a refinement carries over. */
+  template <int dim>
+  struct TransferredVectors
+  {
+    const DoFHandler<dim>                       *dof_handler = nullptr;
+    std::vector<TrilinosWrappers::MPI::Vector *> vectors;
+  };
+
   /**
    * Execute the refine and coarsen flags of @p tria and carry the
-   * (non-ghosted) @p vectors over to the new mesh with
+   * (non-ghosted) vectors of @p fields over to the new mesh with
    * parallel::distributed::SolutionTransfer: interpolation from the
    * parents on refined cells, the children's values at the parent's
-   * support points on coarsened ones. In between, @p rebuild is called on
-   * the new mesh: it must distribute the degrees of freedom of
-   * @p dof_handler (and may move boundary vertices or rebuild the system
-   * first). On return every vector lives on the new locally owned index set;
-   * hanging-node values are left for the caller's constraints.
+   * support points on coarsened ones (for discontinuous elements, the
+   * parent's projection). In between, @p rebuild is called on the new
+   * mesh: it must distribute the degrees of freedom of every DoFHandler of
+   * @p fields (and may move boundary vertices or rebuild the system
+   * first). On return every vector lives on the new locally owned index
+   * set; hanging-node values are left for the caller's constraints.
    */
   template <int dim>
   void
-  refine_with_transfer(
-    parallel::distributed::Triangulation<dim>          &tria,
-    const DoFHandler<dim>                              &dof_handler,
-    const std::vector<TrilinosWrappers::MPI::Vector *> &vectors,
-    const std::function<void()>                        &rebuild);
+  refine_with_transfer(parallel::distributed::Triangulation<dim>  &tria,
+                       const std::vector<TransferredVectors<dim>> &fields,
+                       const std::function<void()>                &rebuild);
 } // namespace sulcus
 
 #endif

@@ -9,7 +9,7 @@ namespace sulcus
 {
   using namespace dealii;
 
-  /** Newton–Raphson with backtracking line search (DESIGN.md §4). */
+  /** Newton–Raphson with backtracking line search (doc/theory.md). */
   struct NewtonParameters
   {
     static void
@@ -58,7 +58,10 @@ namespace sulcus
     unsigned int kinsol_setup_interval = 1;
   };
 
-  /** Adaptive steps in t with cut-back (DESIGN.md §4). */
+  /**
+   * Adaptive steps in t with cut-back of the quasi-static integrator
+   * (subsection "Time integration").
+   */
   struct StepParameters
   {
     static void
@@ -66,14 +69,12 @@ namespace sulcus
     void
     parse_parameters(ParameterHandler &prm);
 
-    double       end_time      = 1.;
     double       initial_step  = 0.02;
     double       minimum_step  = 1e-5;
     double       maximum_step  = 0.05;
     double       growth_factor = 1.5;
     unsigned int easy_newton   = 5;
     unsigned int max_cutbacks  = 12;
-    double       viscosity     = 0.;
   };
 
   /** Inner linear solver of each Newton step. */
@@ -101,19 +102,6 @@ namespace sulcus
     unsigned int smoother_sweeps       = 2;
   };
 
-  /** What and when to write. */
-  struct OutputParameters
-  {
-    static void
-    declare_parameters(ParameterHandler &prm);
-    void
-    parse_parameters(ParameterHandler &prm);
-
-    double interval       = 0.1;
-    bool   write_solution = true;
-    bool   write_surface  = true;
-    bool   write_png      = true;
-  };
 } // namespace sulcus
 
 #endif

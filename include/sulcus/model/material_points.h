@@ -1,0 +1,154 @@
+#ifndef sulcus_model_material_points_h
+#define sulcus_model_material_points_h
+
+#include <deal.II/base/quadrature.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <sulcus/physics/growth_law.h>
+#include <sulcus/physics/growth_tensor.h>
+
+#include <memory>
+#include <vector>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  template <int dim>
+  class SurfaceDistance;
+
+  /**
+   * What the model knows at each quadrature point of the owned cells,
+   * indexed by active cell index times the number of points plus the
+   * point (index()):
+   *
+   * - the geometry of the growth law (GrowthPoint: distance d and
+   *   direction N to the outer surface of the stage's reference
+   *   configuration, mask, perturbation): functions of the reference
+   *   position, recomputed exactly when the mesh changes;
+   * - the growth tensor G at the current time (set_time());
+   * - the history: a pre-strain A₀ per point, the elastic distortion a
+   *   stage starts with when it carries the residual stress of a previous
+   *   one (doc/theory.md, "Stages"). The elastic part of the deformation is
+   *   then A = F A₀ G⁻¹ and the energy per reference volume
+   *   det G / det A₀ · W(A). A stage that starts stress free has no
+   *   history (and pays no memory for it). Under refinement the history is
+   *   carried over as a field: projected on each cell onto discontinuous
+   *   polynomials of the element degree (exact for fields of that degree),
+   *   moved with the mesh by SolutionTransfer and evaluated at the new
+   *   points (see HistoryTransfer).
+   */
+  template <int dim>
+  class MaterialPoints
+  {
+  public:
+    /**
+     * Compute the geometry at the quadrature points of the owned cells
+     * of @p dof_handler (the history, if any, must be set again or
+     * transferred).
+     */
+    void
+    reinit(const DoFHandler<dim>      &dof_handler,
+           const Mapping<dim>         &mapping,
+           const Quadrature<dim>      &quadrature,
+           const SurfaceDistance<dim> &distance,
+           const GrowthLaw<dim>       &growth);
+
+    /** Evaluate the growth tensors for the time of @p growth. */
+    void
+    set_time(const GrowthLaw<dim> &growth);
+
+    /** Points per cell. */
+    unsigned int
+    n_points_per_cell() const;
+
+    /** Index of point @p q of the cell with active index @p cell. */
+    unsigned int
+    index(unsigned int cell, unsigned int q) const;
+
+    const GrowthPoint<dim> &
+    geometry(unsigned int k) const;
+
+    const GrowthTensor<dim> &
+    growth(unsigned int k) const;
+
+    /** All growth tensors (for the refinement indicators). */
+    const std::vector<GrowthTensor<dim>> &
+    growth_tensors() const;
+
+    /** Whether the points carry a pre-strain. */
+    bool
+    has_prestrain() const;
+
+    /** The pre-strain A₀ at point @p k (only if has_prestrain()). */
+    const Tensor<2, dim> &
+    prestrain(unsigned int k) const;
+
+    /**
+     * Set the pre-strain of every point (one per index(), identity where
+     * a point starts stress free); an empty vector removes it.
+     */
+    void
+    set_prestrain(std::vector<Tensor<2, dim>> values);
+
+    /** Bytes held per point (for the memory report). */
+    std::size_t
+    memory_per_point() const;
+
+  private:
+    unsigned int n_q = 0;
+    /** Active indices of the owned cells. */
+    std::vector<unsigned int>      owned_cells;
+    std::vector<GrowthPoint<dim>>  points;
+    std::vector<GrowthTensor<dim>> tensors;
+    std::vector<Tensor<2, dim>>    history;
+  };
+
+
+
+  /**
+   * Carries the history of MaterialPoints through a refinement: before it,
+   * the per-point values are projected onto a DG field (FE_DGQ of the
+   * element degree, one component per entry of A₀) on each owned cell;
+   * the field is handed to the mesh's SolutionTransfer with the
+   * displacement; after it, the field is evaluated at the new quadrature
+   * points. Does nothing if there is no history.
+   */
+  template <int dim>
+  class HistoryTransfer
+  {
+  public:
+    HistoryTransfer(const DoFHandler<dim>     &dof_handler,
+                    const Quadrature<dim>     &quadrature,
+                    unsigned int               degree,
+                    const MaterialPoints<dim> &points);
+    ~HistoryTransfer();
+
+    /** Whether there is anything to carry. */
+    bool
+    active() const;
+
+    /** The DG field's DoFHandler and vector, for SolutionTransfer. */
+    const DoFHandler<dim> &
+    field_dof_handler() const;
+    TrilinosWrappers::MPI::Vector &
+    field();
+
+    /** On the new mesh, before the field is interpolated. */
+    void
+    distribute_dofs();
+
+    /** After the interpolation: set the history of @p points from it. */
+    void
+    finish(MaterialPoints<dim> &points) const;
+
+  private:
+    struct Data;
+    std::unique_ptr<Data> data;
+  };
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,163 @@
+#ifndef sulcus_model_model_h
+#define sulcus_model_model_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <sulcus/model/manufactured_solution.h>
+#include <sulcus/model/material_points.h>
+#include <sulcus/model/term.h>
+#include <sulcus/physics/cortical_profile.h>
+#include <sulcus/physics/growth_law.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  template <int dim>
+  class Discretisation;
+  template <int dim>
+  class Scene;
+
+  /** Sums and extremes of one pass over the cells (Model::assemble()). */
+  struct Assembly
+  {
+    /** det A > 0 everywhere and |R| finite (reduced over all ranks). */
+    bool valid = true;
+    /** Stored elastic energy (the terms that say they are elastic). */
+    double energy = 0.;
+    /** The incremental potential Π of all terms: R is its gradient. */
+    double potential = 0.;
+    double min_J     = 1.;
+    /** |R| (2-norm over the unconstrained DoFs). */
+    double residual_norm = 0.;
+  };
+
+  /**
+   * The physics of one stage on its Discretisation: the cortical profile
+   * and the growth law, the per-point state (MaterialPoints), the
+   * manufactured solution of the verification cases, and the list of
+   * terms of the incremental potential, which assemble() sums into a
+   * residual and tangent. Every parameter is read in the constructor, so
+   * a bad entry is reported before any mesh is built.
+   */
+  template <int dim>
+  class Model
+  {
+  public:
+    /**
+     * Parse the growth law, the manufactured solution and the terms from
+     * @p prm and check that the manufactured solution and the
+     * @p scene agree.
+     */
+    Model(ParameterHandler      &prm,
+          const CorticalProfile &profile,
+          const Scene<dim>      &scene,
+          TimerOutput           &timer);
+    ~Model();
+
+    /**
+     * Attach to @p discretisation (once); then reinit() after every mesh
+     * change.
+     */
+    void
+    initialize(const Discretisation<dim> &discretisation);
+
+    /**
+     * The mesh changed: material points, scratch vectors and terms; the
+     * time must be set again.
+     */
+    void
+    reinit();
+
+    /**
+     * Move everything time dependent to @p t for a step of length @p dt:
+     * the growth law and tensors, the manufactured solution, the terms.
+     */
+    void
+    set_time(double t, double dt);
+
+    /** The state u_n at the start of the step (for the viscous term). */
+    void
+    set_previous_state(const TrilinosWrappers::MPI::Vector &u_old);
+
+    /**
+     * Assemble the residual into @p residual (and, if @p tangent is not
+     * null, the tangent) at the state @p u (owned; ghosted here), through
+     * the constraints. @p unconstrained, if given, also receives the
+     * residual without constraints (for the support reactions).
+     */
+    Assembly
+    assemble(const TrilinosWrappers::MPI::Vector &u,
+             TrilinosWrappers::MPI::Vector       &residual,
+             TrilinosWrappers::SparseMatrix      *tangent,
+             TrilinosWrappers::MPI::Vector       *unconstrained = nullptr);
+
+    /** The sparsity pattern of the tangent: cells plus terms' couplings. */
+    void
+    make_sparsity_pattern(TrilinosWrappers::SparsityPattern &pattern) const;
+
+    /** The vector mass matrix ∫ N_i N_j δ_ij dV (the energy shift's M). */
+    void
+    assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const;
+
+    /** Give @p u the prescribed boundary values at @p t (if any). */
+    void
+    apply_boundary_values(double t, TrilinosWrappers::MPI::Vector &u);
+
+    /** A step from the previous state to @p u of length @p dt was accepted. */
+    void
+    step_accepted(const TrilinosWrappers::MPI::Vector &u, double dt);
+
+    /** Energy dissipated by the terms so far. */
+    double
+    dissipated_energy() const;
+
+    const std::vector<std::unique_ptr<Term<dim>>> &
+    terms() const;
+
+    const CorticalProfile &
+    profile() const;
+
+    const GrowthLaw<dim> &
+    growth() const;
+
+    const ManufacturedSolution<dim> &
+    manufactured() const;
+
+    /** The manufactured solution, to be moved to another time. */
+    ManufacturedSolution<dim> &
+    manufactured();
+
+    const MaterialPoints<dim> &
+    points() const;
+
+    MaterialPoints<dim> &
+    points();
+
+    /** The time of the last set_time(). */
+    double
+    time() const;
+
+  private:
+    CorticalProfile                         profile_;
+    GrowthLaw<dim>                          growth_;
+    ManufacturedSolution<dim>               manufactured_;
+    TimerOutput                            &timer;
+    const Discretisation<dim>              *disc = nullptr;
+    MaterialPoints<dim>                     points_;
+    std::unique_ptr<ModelAccess<dim>>       access;
+    std::vector<std::unique_ptr<Term<dim>>> term_list;
+    TermNeeds                               needs;
+    TrilinosWrappers::MPI::Vector           ghosted;
+    TrilinosWrappers::MPI::Vector           ghosted_old;
+    double                                  t_now = 0.;
+  };
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,199 @@
+#ifndef sulcus_model_term_h
+#define sulcus_model_term_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <sulcus/base/plugins.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  template <int dim>
+  class Discretisation;
+  template <int dim>
+  class MaterialPoints;
+  template <int dim>
+  class GrowthLaw;
+  template <int dim>
+  class ManufacturedSolution;
+  class CorticalProfile;
+
+  /** What a term may read of the model it belongs to (set by the Model). */
+  template <int dim>
+  struct ModelAccess
+  {
+    const Discretisation<dim>       &discretisation;
+    const MaterialPoints<dim>       &points;
+    const CorticalProfile           &profile;
+    const GrowthLaw<dim>            &growth;
+    const ManufacturedSolution<dim> &manufactured;
+  };
+
+  /**
+   * The state at one owned cell, computed once by the Assembler and read by
+   * every term: the values a term asked for (TermNeeds) at the quadrature
+   * points, F = I + ∇u always.
+   */
+  template <int dim>
+  struct CellState
+  {
+    typename DoFHandler<dim>::active_cell_iterator cell;
+    const FEValues<dim>                           *fe_values = nullptr;
+    /** MaterialPoints index of the cell's first quadrature point. */
+    unsigned int first_point = 0;
+    /** Deformation gradient per point. */
+    std::vector<Tensor<2, dim>> F;
+    /** Displacement per point (if a term needs values). */
+    std::vector<Tensor<1, dim>> u;
+    /** Displacement of the previous step per point (if needed). */
+    std::vector<Tensor<1, dim>> u_old;
+    /** Vector component of each shape function. */
+    std::vector<unsigned int> component;
+  };
+
+  /** The cell's share of the residual and (if asked for) the tangent. */
+  struct LocalSystem
+  {
+    FullMatrix<double> matrix;
+    Vector<double>     residual;
+    bool               with_matrix = false;
+  };
+
+  /** Which point values a term reads (the Assembler computes the union). */
+  struct TermNeeds
+  {
+    bool values     = false;
+    bool old_values = false;
+  };
+
+  /**
+   * Adds a local contribution (DoF indices, matrix, residual) to the
+   * global system through the constraints: how a term that is not a sum
+   * over cells (contact pairs, couplings of distant DoFs) assembles.
+   */
+  using AddLocal
+    = std::function<void(const std::vector<types::global_dof_index> &,
+                         const FullMatrix<double> &,
+                         const Vector<double> &)>;
+
+  /**
+   * One term of the incremental potential Π(u) = Σ_terms Π_term(u) whose
+   * stationary point is the state of a step: its energy, its residual
+   * R = ∂Π/∂u and its tangent ∂R/∂u, and the couplings it adds to the
+   * sparsity pattern beyond those of the cells. The Assembler sums the
+   * registered terms that are enabled() (step-44's per-cell kernel with a
+   * separate copy to the global system, ASPECT's assembler lists); each
+   * term is one file in model/terms/ registered with SULCUS_REGISTER_TERM.
+   *
+   * A term works either per cell (assemble_cell(), the usual case) or on
+   * its own set of DoFs (assemble_global(), with add_couplings()); the
+   * potential of all of them together is what the energy globalisation of
+   * Newton descends, so a term's energy must be consistent with its
+   * residual (the unit tests check that against finite differences).
+   */
+  template <int dim>
+  class Term
+  {
+  public:
+    virtual ~Term() = default;
+
+    /** Name in the log and the statistics. */
+    virtual std::string
+    name() const = 0;
+
+    /** Read the term's own parameters (@p prm at the top level). */
+    virtual void
+    parse_parameters(ParameterHandler &prm);
+
+    /** Give the term access to the model; called once, after parsing. */
+    virtual void
+    initialize(const ModelAccess<dim> &access);
+
+    /** Whether the term contributes to this run (after initialize()). */
+    virtual bool
+    enabled() const;
+
+    /** Whether its energy is stored elastic energy (statistics). */
+    virtual bool
+    is_elastic_energy() const;
+
+    virtual TermNeeds
+    needs() const;
+
+    /** The time and step of the coming assemblies. */
+    virtual void
+    set_time(double t, double dt);
+
+    /** The mesh changed: rebuild what depends on it. */
+    virtual void
+    reinit();
+
+    /**
+     * Add the term's energy (to @p energy), residual and, if
+     * @p local.with_matrix, tangent at one cell. Returns false if the state
+     * is not admissible there (det A <= 0), which rejects the whole state.
+     */
+    virtual bool
+    assemble_cell(const CellState<dim> &state,
+                  LocalSystem          &local,
+                  double               &energy);
+
+    /**
+     * Contributions that are not per cell, from the ghosted state @p u;
+     * false if the state is not admissible. Called once per assembly on
+     * every rank; a term adds only what its rank owns.
+     */
+    virtual bool
+    assemble_global(const TrilinosWrappers::MPI::Vector &u,
+                    bool                                 with_matrix,
+                    const AddLocal                      &add,
+                    double                              &energy);
+
+    /**
+     * The couplings of assemble_global() for the sparsity pattern: sets of
+     * DoFs that couple with each other (as the DoFs of a cell do). The
+     * pattern is rebuilt when the mesh changes; a term whose set changes
+     * in between (new contact pairs) says so with couplings_changed().
+     */
+    virtual std::vector<std::vector<types::global_dof_index>>
+    coupled_dofs() const;
+
+    /** Whether coupled_dofs() changed since it was last asked for. */
+    virtual bool
+    couplings_changed() const;
+
+    /**
+     * A step from @p u_old to @p u (both ghosted) of length @p dt was
+     * accepted: update what the term accumulates (dissipated energy).
+     */
+    virtual void
+    step_accepted(const TrilinosWrappers::MPI::Vector &u,
+                  const TrilinosWrappers::MPI::Vector &u_old,
+                  double                               dt);
+
+    /** Energy the term has dissipated so far (0 for conservative terms). */
+    virtual double
+    dissipated_energy() const;
+  };
+} // namespace sulcus
+
+/**
+ * Register the term class template @p Class; @p position orders the terms
+ * in the sum (lower first), so that round-off does not depend on link
+ * order.
+ */
+#define SULCUS_REGISTER_TERM(Class, name, description, position) \
+  SULCUS_REGISTER_PLUGIN(::sulcus::Term, Class, name, description, position)
+
+#endif

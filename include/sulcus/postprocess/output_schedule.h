@@ -1,0 +1,44 @@
+#ifndef sulcus_postprocess_output_schedule_h
+#define sulcus_postprocess_output_schedule_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <sulcus/postprocess/postprocessor.h>
+
+#include <string>
+
+namespace sulcus
+{
+  /**
+   * When the file outputs are written (`Output/Interval`): at the initial
+   * state and each time t passes a multiple of the interval (not at the
+   * last step, which is written as the final state), and at the end of a
+   * stage. Every output postprocessor keeps one, so that all of them write
+   * at the same times and number their files alike (NNNNN).
+   */
+  class OutputSchedule
+  {
+  public:
+    /** Declare `Output/Interval`. */
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /** Whether to write for @p info. */
+    bool
+    due(const StepInfo &info) const;
+
+    /** The number of the next file, "NNNNN"; counts it as written. */
+    std::string
+    next_counter(const StepInfo &info);
+
+  private:
+    double       interval = 0.1;
+    double       next     = 0.;
+    unsigned int counter  = 0;
+  };
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,76 @@
+#ifndef sulcus_simulator_simulator_h
+#define sulcus_simulator_simulator_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <sulcus/simulator/problem_parameters.h>
+#include <sulcus/simulator/run_context.h>
+#include <sulcus/simulator/stage.h>
+
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sulcus
+{
+  /**
+   * The top level of a run: a sequence of stages, each starting from its
+   * scene or from the previous stage's state, integrated to its end time
+   * and handed on (doc/architecture.md). Today the parameter file
+   * describes one stage; statistics.csv numbers the stages in its `stage`
+   * column. Everything is parsed in the constructor, before any mesh
+   * exists, so that a bad entry stops the run at once.
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    /** @p prm holds the parsed parameter file. */
+    Simulator(const ProblemParameters &parameters,
+              ParameterHandler        &prm,
+              const std::string       &output_directory,
+              std::ostream            &screen);
+
+    /**
+     * A run of the given stages instead of the one the parameter file
+     * describes (the first must start from the scene).
+     */
+    Simulator(const ProblemParameters             &parameters,
+              ParameterHandler                    &prm,
+              const std::vector<StageDescription> &stages,
+              const std::string                   &output_directory,
+              std::ostream                        &screen);
+
+    ~Simulator();
+
+    /** Check the files the scenes read (`sulcus --validate`). */
+    std::vector<std::string>
+    validate_files() const;
+
+    /**
+     * Run every stage. Returns an empty string on success, or, if step
+     * control could not recover, what went wrong (after writing the last
+     * good state). It does not throw for that, so that the timers and MPI
+     * can finish cleanly before the caller reports the failure.
+     */
+    std::string
+    run();
+
+    /**
+     * Build the first stage's mesh and write it with the initial fields
+     * and outer surface, without growing (`sulcus --mesh-only`).
+     */
+    void
+    write_mesh();
+
+  private:
+    ProblemParameters             parameters;
+    std::vector<StageDescription> stages;
+    RunContext                    context;
+    /** The stage being built or run (the first one after construction). */
+    std::unique_ptr<Stage<dim>> current;
+  };
+} // namespace sulcus
+
+#endif

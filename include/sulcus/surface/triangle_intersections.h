@@ -1,0 +1,27 @@
+#ifndef sulcus_surface_triangle_intersections_h
+#define sulcus_surface_triangle_intersections_h
+
+#include <deal.II/base/point.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace sulcus
+{
+  /**
+   * Pairs of triangles that touch or cross without sharing a vertex (CGAL's
+   * box intersection to find candidate pairs, then an exact-predicate
+   * triangle test): a self-intersecting surface, or a deformed surface in
+   * self-contact. Pairs are (smaller index, larger index), sorted. Triangles
+   * that share a vertex are never reported, so a fold that passes through a
+   * neighbouring triangle is not seen; for surfaces from MRI and from our
+   * meshes, where crossings span many triangles, that costs nothing.
+   */
+  std::vector<std::pair<unsigned int, unsigned int>>
+  intersecting_triangle_pairs(
+    const std::vector<dealii::Point<3>>            &points,
+    const std::vector<std::array<unsigned int, 3>> &triangles);
+} // namespace sulcus
+
+#endif

@@ -1,0 +1,411 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/geometry/scene.h>
+#include <sulcus/model/discretisation.h>
+#include <sulcus/model/model.h>
+#include <sulcus/physics/neo_hookean_growth.h>
+
+#include <limits>
+#include <map>
+
+namespace sulcus
+{
+  template <int dim>
+  Model<dim>::Model(ParameterHandler      &prm,
+                    const CorticalProfile &profile,
+                    const Scene<dim>      &scene,
+                    TimerOutput           &timer)
+      : profile_(profile)
+      , timer(timer)
+  {
+    growth_.parse_parameters(prm);
+    manufactured_.parse_parameters(prm);
+    const bool whole = scene.constrains_whole_boundary();
+    if (manufactured_.enabled && !whole)
+      throw InputError("Manufactured solution/Enable",
+                       "a manufactured solution needs Scene/Type = box");
+    if (whole && !manufactured_.enabled)
+      throw InputError("Scene/Type",
+                       "the box scene is only for manufactured solutions "
+                       "(set Manufactured solution/Enable = true)");
+    for (const auto &entry : PluginList<Term<dim>>::entries())
+    {
+      term_list.push_back(entry.create());
+      term_list.back()->parse_parameters(prm);
+    }
+  }
+
+
+
+  template <int dim>
+  Model<dim>::~Model() = default;
+
+
+
+  template <int dim>
+  void
+  Model<dim>::initialize(const Discretisation<dim> &discretisation)
+  {
+    disc   = &discretisation;
+    access = std::make_unique<ModelAccess<dim>>(ModelAccess<dim>{
+      discretisation, points_, profile_, growth_, manufactured_});
+    std::vector<std::unique_ptr<Term<dim>>> enabled;
+    for (auto &term : term_list)
+    {
+      term->initialize(*access);
+      if (term->enabled())
+        enabled.push_back(std::move(term));
+    }
+    term_list = std::move(enabled);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::reinit()
+  {
+    {
+      TimerOutput::Scope scope(timer, "distance to surface");
+      points_.reinit(disc->dof_handler,
+                     disc->mapping,
+                     disc->quadrature,
+                     disc->distance,
+                     growth_);
+    }
+    disc->reinit_ghosted(ghosted);
+    disc->reinit_ghosted(ghosted_old);
+    for (auto &term : term_list)
+      term->reinit();
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::set_time(const double t, const double dt)
+  {
+    t_now = t;
+    growth_.set_time(t, profile_);
+    points_.set_time(growth_);
+    if (manufactured_.enabled)
+      manufactured_.set_time(t);
+    for (auto &term : term_list)
+      term->set_time(t, dt);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::set_previous_state(const TrilinosWrappers::MPI::Vector &u_old)
+  {
+    ghosted_old = u_old;
+  }
+
+
+
+  template <int dim>
+  Assembly
+  Model<dim>::assemble(const TrilinosWrappers::MPI::Vector &u,
+                       TrilinosWrappers::MPI::Vector       &residual,
+                       TrilinosWrappers::SparseMatrix      *tangent,
+                       TrilinosWrappers::MPI::Vector       *unconstrained)
+  {
+    TimerOutput::Scope scope(timer,
+                             tangent != nullptr ? "assemble tangent"
+                                                : "assemble residual");
+    ghosted = u;
+    if (tangent != nullptr)
+      *tangent = 0.;
+    residual = 0.;
+
+    TermNeeds need;
+    for (const auto &term : term_list)
+    {
+      need.values |= term->needs().values;
+      need.old_values |= term->needs().old_values;
+    }
+    UpdateFlags flags = update_gradients | update_JxW_values;
+    if (need.values || need.old_values)
+      flags |= update_values;
+    const FESystem<dim> &fe = disc->fe;
+    FEValues<dim>        fe_values(disc->mapping, fe, disc->quadrature, flags);
+    const unsigned int   n  = fe.n_dofs_per_cell();
+    const unsigned int   nq = disc->quadrature.size();
+    const FEValuesExtractors::Vector disp(0);
+
+    CellState<dim> state;
+    state.fe_values = &fe_values;
+    state.F.resize(nq);
+    state.u.resize(need.values ? nq : 0);
+    state.u_old.resize(need.old_values ? nq : 0);
+    state.component.resize(n);
+    for (unsigned int i = 0; i < n; ++i)
+      state.component[i] = fe.system_to_component_index(i).first;
+    LocalSystem local;
+    local.matrix.reinit(n, n);
+    local.residual.reinit(n);
+    local.with_matrix = tangent != nullptr;
+    std::vector<Tensor<2, dim>>          grads(nq);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<double>                  energies(term_list.size(), 0.);
+    const AffineConstraints<double>     &constraints = disc->constraints;
+
+    const AddLocal add = [&](const std::vector<types::global_dof_index> &ids,
+                             const FullMatrix<double>                   &m,
+                             const Vector<double>                       &r)
+    {
+      if (unconstrained != nullptr)
+        unconstrained->add(ids, r);
+      if (tangent != nullptr)
+        constraints.distribute_local_to_global(m, r, ids, *tangent, residual);
+      else
+        constraints.distribute_local_to_global(r, ids, residual);
+    };
+
+    Assembly result;
+    result.min_J = std::numeric_limits<double>::max();
+    for (const auto &cell : disc->dof_handler.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned() || !result.valid)
+        continue;
+      fe_values.reinit(cell);
+      fe_values[disp].get_function_gradients(ghosted, grads);
+      if (need.values)
+        fe_values[disp].get_function_values(ghosted, state.u);
+      if (need.old_values)
+        fe_values[disp].get_function_values(ghosted_old, state.u_old);
+      for (unsigned int q = 0; q < nq; ++q)
+      {
+        state.F[q]   = deformation_gradient(grads[q]);
+        result.min_J = std::min(result.min_J, determinant(state.F[q]));
+      }
+      state.cell        = cell;
+      state.first_point = points_.index(cell->active_cell_index(), 0);
+      local.matrix      = 0.;
+      local.residual    = 0.;
+      for (unsigned int k = 0; k < term_list.size() && result.valid; ++k)
+        result.valid = term_list[k]->assemble_cell(state, local, energies[k]);
+      if (!result.valid)
+        break;
+      cell->get_dof_indices(dofs);
+      add(dofs, local.matrix, local.residual);
+    }
+    for (unsigned int k = 0; k < term_list.size(); ++k)
+      result.valid = term_list[k]->assemble_global(ghosted,
+                                                   tangent != nullptr,
+                                                   add,
+                                                   energies[k])
+                     && result.valid;
+    if (tangent != nullptr)
+      tangent->compress(VectorOperation::add);
+    residual.compress(VectorOperation::add);
+    if (unconstrained != nullptr)
+      unconstrained->compress(VectorOperation::add);
+
+    // Every rank learns whether any rank met det A <= 0.
+    const MPI_Comm comm = disc->comm;
+    result.valid        = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
+    Utilities::MPI::sum(energies, comm, energies);
+    for (unsigned int k = 0; k < term_list.size(); ++k)
+    {
+      result.potential += energies[k];
+      if (term_list[k]->is_elastic_energy())
+        result.energy += energies[k];
+    }
+    result.min_J = Utilities::MPI::min(result.min_J, comm);
+    result.residual_norm
+      = result.valid ? residual.l2_norm() : std::numeric_limits<double>::max();
+    if (!std::isfinite(result.residual_norm))
+      result.valid = false;
+    return result;
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::make_sparsity_pattern(
+    TrilinosWrappers::SparsityPattern &pattern) const
+  {
+    DynamicSparsityPattern dsp(disc->relevant_dofs);
+    DoFTools::make_sparsity_pattern(disc->dof_handler,
+                                    dsp,
+                                    disc->constraints,
+                                    false);
+    for (const auto &term : term_list)
+      for (const auto &dofs : term->coupled_dofs())
+        disc->constraints.add_entries_local_to_global(dofs, dsp, false);
+    SparsityTools::distribute_sparsity_pattern(dsp,
+                                               disc->owned_dofs,
+                                               disc->comm,
+                                               disc->relevant_dofs);
+    pattern.reinit(disc->owned_dofs, disc->owned_dofs, dsp, disc->comm);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const
+  {
+    mass                                    = 0.;
+    const FESystem<dim>                 &fe = disc->fe;
+    FEValues<dim>                        fe_values(disc->mapping,
+                            fe,
+                            disc->quadrature,
+                            update_values | update_JxW_values);
+    const unsigned int                   n = fe.n_dofs_per_cell();
+    FullMatrix<double>                   cell_matrix(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : disc->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        cell_matrix = 0.;
+        for (unsigned int q = 0; q < disc->quadrature.size(); ++q)
+          for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int ci = fe.system_to_component_index(i).first;
+            for (unsigned int j = 0; j < n; ++j)
+              if (fe.system_to_component_index(j).first == ci)
+                cell_matrix(i, j) += fe_values.shape_value(i, q)
+                                     * fe_values.shape_value(j, q)
+                                     * fe_values.JxW(q);
+          }
+        cell->get_dof_indices(dofs);
+        disc->constraints.distribute_local_to_global(cell_matrix, dofs, mass);
+      }
+    mass.compress(VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::apply_boundary_values(const double                   t,
+                                    TrilinosWrappers::MPI::Vector &u)
+  {
+    if (!manufactured_.enabled)
+      return;
+    manufactured_.set_time(t);
+    std::map<types::global_dof_index, double> values;
+    VectorTools::interpolate_boundary_values(disc->mapping,
+                                             disc->dof_handler,
+                                             BoundaryId::outer,
+                                             manufactured_,
+                                             values);
+    for (const auto &[dof, value] : values)
+      if (disc->owned_dofs.is_element(dof))
+        u(dof) = value;
+    u.compress(VectorOperation::insert);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::step_accepted(const TrilinosWrappers::MPI::Vector &u,
+                            const double                         dt)
+  {
+    ghosted = u;
+    for (auto &term : term_list)
+      term->step_accepted(ghosted, ghosted_old, dt);
+  }
+
+
+
+  template <int dim>
+  double
+  Model<dim>::dissipated_energy() const
+  {
+    double sum = 0.;
+    for (const auto &term : term_list)
+      sum += term->dissipated_energy();
+    return sum;
+  }
+
+
+
+  template <int dim>
+  const std::vector<std::unique_ptr<Term<dim>>> &
+  Model<dim>::terms() const
+  {
+    return term_list;
+  }
+
+
+
+  template <int dim>
+  const CorticalProfile &
+  Model<dim>::profile() const
+  {
+    return profile_;
+  }
+
+
+
+  template <int dim>
+  const GrowthLaw<dim> &
+  Model<dim>::growth() const
+  {
+    return growth_;
+  }
+
+
+
+  template <int dim>
+  const ManufacturedSolution<dim> &
+  Model<dim>::manufactured() const
+  {
+    return manufactured_;
+  }
+
+
+
+  template <int dim>
+  ManufacturedSolution<dim> &
+  Model<dim>::manufactured()
+  {
+    return manufactured_;
+  }
+
+
+
+  template <int dim>
+  const MaterialPoints<dim> &
+  Model<dim>::points() const
+  {
+    return points_;
+  }
+
+
+
+  template <int dim>
+  MaterialPoints<dim> &
+  Model<dim>::points()
+  {
+    return points_;
+  }
+
+
+
+  template <int dim>
+  double
+  Model<dim>::time() const
+  {
+    return t_now;
+  }
+
+
+
+  template class Model<2>;
+  template class Model<3>;
+} // namespace sulcus

@@ -1,0 +1,124 @@
+#include <sulcus/model/term.h>
+
+namespace sulcus
+{
+  template <int dim>
+  void
+  Term<dim>::parse_parameters(ParameterHandler &)
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  Term<dim>::initialize(const ModelAccess<dim> &)
+  {
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::enabled() const
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::is_elastic_energy() const
+  {
+    return false;
+  }
+
+
+
+  template <int dim>
+  TermNeeds
+  Term<dim>::needs() const
+  {
+    return TermNeeds();
+  }
+
+
+
+  template <int dim>
+  void
+  Term<dim>::set_time(double, double)
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  Term<dim>::reinit()
+  {
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::assemble_cell(const CellState<dim> &, LocalSystem &, double &)
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::assemble_global(const TrilinosWrappers::MPI::Vector &,
+                             bool,
+                             const AddLocal &,
+                             double &)
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::vector<types::global_dof_index>>
+  Term<dim>::coupled_dofs() const
+  {
+    return {};
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::couplings_changed() const
+  {
+    return false;
+  }
+
+
+
+  template <int dim>
+  void
+  Term<dim>::step_accepted(const TrilinosWrappers::MPI::Vector &,
+                           const TrilinosWrappers::MPI::Vector &,
+                           double)
+  {
+  }
+
+
+
+  template <int dim>
+  double
+  Term<dim>::dissipated_energy() const
+  {
+    return 0.;
+  }
+
+
+
+  template class Term<2>;
+  template class Term<3>;
+} // namespace sulcus

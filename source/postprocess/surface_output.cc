@@ -1,0 +1,95 @@
+#include <deal.II/base/mpi.h>
+
+#include <sulcus/model/discretisation.h>
+#include <sulcus/postprocess/output_schedule.h>
+#include <sulcus/postprocess/postprocessor.h>
+#include <sulcus/postprocess/surface_measures.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace sulcus
+{
+  /**
+   * The deformed outer surface at the output times: surface-NNNNN.vtu (2D
+   * polyline) or .ply (3D triangles), surface-final.* at the end and, in
+   * 2D, surface-final.png drawn by gnuplot. On when `Output/Write surface`.
+   */
+  template <int dim>
+  class SurfaceOutput : public Postprocessor<dim>
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      prm.declare_entry("Write surface", "true", Patterns::Bool(), "");
+      prm.declare_entry("Write PNG",
+                        "true",
+                        Patterns::Bool(),
+                        "2D: draw the final outline to surface-final.png "
+                        "with gnuplot (skipped with a note if gnuplot is "
+                        "absent).");
+      prm.leave_subsection();
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      schedule.parse_parameters(prm);
+      prm.enter_subsection("Output");
+      write = prm.get_bool("Write surface");
+      png   = prm.get_bool("Write PNG");
+      prm.leave_subsection();
+    }
+
+    bool
+    enabled(PostprocessAccess<dim> &) const override
+    {
+      return write;
+    }
+
+    bool
+    due(const StepInfo &info) const override
+    {
+      return schedule.due(info);
+    }
+
+    void
+    execute(PostprocessAccess<dim> &access,
+            const StepInfo         &info,
+            StatisticsRow &) override
+    {
+      TimerOutput::Scope scope(access.timer, "output");
+      const std::string  counter = schedule.next_counter(info);
+      const auto        &surface = access.surface();
+      if (Utilities::MPI::this_mpi_process(access.discretisation.comm) != 0)
+        return;
+      const std::string stem = access.output_directory + "/surface-";
+      const std::string ext  = dim == 2 ? ".vtu" : ".ply";
+      surface.write(stem + counter + ext);
+      if (!info.final)
+        return;
+      surface.write(stem + "final" + ext);
+      if (dim == 2 && png)
+      {
+        std::ostringstream title;
+        title << "t = " << info.t << ",  GI = " << std::setprecision(4)
+              << gyrification_index(surface, access.scene);
+        if (!surface.write_png(stem + "final.png", title.str()))
+          access.pcout << "note: gnuplot not found, no PNG written"
+                       << std::endl;
+      }
+    }
+
+  private:
+    OutputSchedule schedule;
+    bool           write = true;
+    bool           png   = true;
+  };
+} // namespace sulcus
+
+SULCUS_REGISTER_POSTPROCESSOR(sulcus::SurfaceOutput,
+                              "surface output",
+                              "the deformed outer surface as a file.",
+                              100)

@@ -1,0 +1,112 @@
+#include <deal.II/base/mpi.h>
+
+#include <sulcus/geometry/scene.h>
+#include <sulcus/simulator/simulator.h>
+#include <sulcus/solver/time_integrator.h>
+
+namespace sulcus
+{
+  namespace
+  {
+    /** The stages of a parameter file: one, from the scene, to End time. */
+    std::vector<StageDescription>
+    stages_of(ParameterHandler &prm)
+    {
+      StageDescription stage;
+      stage.end_time = TimeIntegrator<2>::parse_end_time(prm);
+      return {stage};
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Simulator<dim>::Simulator(const ProblemParameters &parameters,
+                            ParameterHandler        &prm,
+                            const std::string       &output_directory,
+                            std::ostream            &screen)
+      : Simulator(parameters, prm, stages_of(prm), output_directory, screen)
+  {
+  }
+
+
+
+  template <int dim>
+  Simulator<dim>::Simulator(const ProblemParameters             &parameters,
+                            ParameterHandler                    &prm,
+                            const std::vector<StageDescription> &stages,
+                            const std::string &output_directory,
+                            std::ostream      &screen)
+      : parameters(parameters)
+      , stages(stages)
+      , context(MPI_COMM_WORLD, output_directory, screen)
+  {
+    AssertThrow(!stages.empty()
+                  && stages.front().start == StageDescription::Start::scene,
+                ExcMessage("the first stage must start from its scene"));
+    current = std::make_unique<Stage<dim>>(
+      0, stages.front(), this->parameters, prm, context);
+  }
+
+
+
+  template <int dim>
+  Simulator<dim>::~Simulator() = default;
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  Simulator<dim>::validate_files() const
+  {
+    return current->scene().validate_files(context.comm);
+  }
+
+
+
+  template <int dim>
+  std::string
+  Simulator<dim>::run()
+  {
+    context.restart_clock();
+    Statistics   statistics;
+    unsigned int step = 0;
+    for (unsigned int k = 0; k < stages.size(); ++k)
+    {
+      if (k > 0)
+      {
+        AssertThrow(stages[k].start == StageDescription::Start::previous,
+                    ExcNotImplemented());
+        current
+          = std::make_unique<Stage<dim>>(k, stages[k], std::move(*current));
+      }
+      current->build();
+      // Opened once the first mesh exists: a mesh the import refuses
+      // leaves no statistics behind.
+      if (k == 0)
+        statistics.open(context.output_directory + "/statistics.csv",
+                        context.is_root());
+      const std::string failure = current->run(statistics, step);
+      if (!failure.empty())
+        return failure;
+    }
+    context.timer.print_summary();
+    return std::string();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_mesh()
+  {
+    context.restart_clock();
+    current->build();
+    current->write_initial_state();
+  }
+
+
+
+  template class Simulator<2>;
+  template class Simulator<3>;
+} // namespace sulcus

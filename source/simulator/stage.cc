@@ -1,0 +1,316 @@
+#include <deal.II/base/mpi.h>
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/geometry/mesh_quality.h>
+#include <sulcus/geometry/scene.h>
+#include <sulcus/model/discretisation.h>
+#include <sulcus/postprocess/postprocessor_list.h>
+#include <sulcus/refinement/mesh_adaptor.h>
+#include <sulcus/simulator/problem_parameters.h>
+#include <sulcus/simulator/run_context.h>
+#include <sulcus/simulator/stage.h>
+#include <sulcus/solver/time_integrator.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace sulcus
+{
+  namespace
+  {
+    /** "h:mm:ss" */
+    std::string
+    clock_string(const double seconds)
+    {
+      const long         s = std::lround(std::max(0., seconds));
+      std::ostringstream o;
+      o << s / 3600 << ':' << std::setw(2) << std::setfill('0') << (s / 60) % 60
+        << ':' << std::setw(2) << std::setfill('0') << s % 60;
+      return o.str();
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Stage<dim>::Stage(const unsigned int       index,
+                    const StageDescription  &description,
+                    const ProblemParameters &parameters,
+                    ParameterHandler        &prm,
+                    RunContext              &context)
+      : index(index)
+      , description(description)
+      , parameters(parameters)
+      , context(context)
+      , scene_(Scene<dim>::create(prm))
+      , model(std::make_unique<Model<dim>>(prm,
+                                           parameters.profile,
+                                           *scene_,
+                                           context.timer))
+      , integrator(TimeIntegrator<dim>::create(prm))
+      , postprocessors(std::make_unique<PostprocessorList<dim>>(prm))
+      , t_end(description.end_time)
+  {
+  }
+
+
+
+  template <int dim>
+  Stage<dim>::Stage(const unsigned int      index,
+                    const StageDescription &description,
+                    Stage                 &&previous)
+      : index(index)
+      , description(description)
+      , parameters(previous.parameters)
+      , context(previous.context)
+      , scene_(std::move(previous.scene_))
+      , model(std::move(previous.model))
+      , integrator(std::move(previous.integrator))
+      , postprocessors(std::move(previous.postprocessors))
+      , disc(std::move(previous.disc))
+      , access(std::move(previous.access))
+      , adaptor(std::move(previous.adaptor))
+      , t(previous.t)
+      , t_end(description.end_time)
+      , state(previous.state)
+  {
+  }
+
+
+
+  template <int dim>
+  Stage<dim>::~Stage() = default;
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::build()
+  {
+    if (description.start == StageDescription::Start::previous)
+      return;
+    disc
+      = std::make_unique<Discretisation<dim>>(context.comm, parameters.degree);
+    {
+      TimerOutput::Scope scope(context.timer, "mesh");
+      scene_->create_coarse_mesh(disc->triangulation);
+      parameters.initial_refinement.apply(disc->triangulation,
+                                          *scene_,
+                                          parameters.profile.thickness(0.));
+      disc->update_distance(*scene_);
+      report_mesh();
+    }
+    {
+      TimerOutput::Scope scope(context.timer, "setup");
+      disc->setup_dofs(*scene_);
+    }
+    model->initialize(*disc);
+    integrator->initialize(IntegratorAccess<dim>{
+      *disc, *model, *scene_, context.timer, context.pcout});
+    model->reinit();
+    integrator->reinit();
+    model->set_time(0., 0.);
+    access = std::make_unique<PostprocessAccess<dim>>(*disc,
+                                                      *model,
+                                                      *scene_,
+                                                      integrator->solution(),
+                                                      context.output_directory,
+                                                      context.pcout,
+                                                      context.timer,
+                                                      [&c = context]() {
+                                                        return c.wall_time();
+                                                      });
+    postprocessors->initialize(*access);
+
+    if (parameters.adaptivity.enabled)
+    {
+      // The rebuild captures the stage's objects, not the stage, so that a
+      // continued stage can take the adaptor over.
+      auto *s     = scene_.get();
+      auto *d     = disc.get();
+      auto *m     = model.get();
+      auto *i     = integrator.get();
+      auto &timer = context.timer;
+      adaptor     = std::make_unique<MeshAdaptor<dim>>(
+        parameters.adaptivity,
+        parameters.initial_refinement.global_refinements,
+        *disc,
+        *model,
+        *integrator,
+        [s, d, m, i, &timer]()
+        {
+          s->fit_to_surface(d->triangulation);
+          {
+            TimerOutput::Scope scope(timer, "distance to surface");
+            d->update_distance(*s);
+          }
+          {
+            TimerOutput::Scope scope(timer, "setup");
+            d->setup_dofs(*s);
+          }
+          m->reinit();
+          i->reinit();
+        },
+        context.output_directory,
+        context.timer,
+        context.pcout);
+      adaptor->adapt_initial_mesh();
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::report_mesh() const
+  {
+    for (const auto &line :
+         scene_->mesh_report(disc->triangulation, disc->distance))
+      context.pcout << "mesh import: " << line << std::endl;
+    const MeshQuality quality
+      = compute_mesh_quality(disc->triangulation, scene_->outer_surface_ids());
+    std::ostringstream text;
+    text.precision(4);
+    quality.print(text, parameters.profile.thickness(0.));
+    context.pcout << text.str();
+    if (context.is_root())
+      std::ofstream(context.output_directory + "/mesh_quality.txt")
+        << text.str();
+    if (!(quality.min_scaled_jacobian > 0.))
+    {
+      std::ostringstream where;
+      where << quality.worst_cell_centre;
+      throw InputError(scene_->mesh_source(),
+                       0,
+                       "the mesh has an inverted cell (scaled Jacobian "
+                         + std::to_string(quality.min_scaled_jacobian) + ") at "
+                         + where.str());
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::write_initial_state()
+  {
+    context.pcout << "sulcus: mesh of "
+                  << disc->triangulation.n_global_active_cells() << " cells, "
+                  << disc->dof_handler.n_dofs() << " dofs, built in "
+                  << std::setprecision(3) << context.wall_time() << " s"
+                  << std::endl;
+    Statistics unused;
+    StepInfo   info;
+    info.stage = index;
+    info.final = true;
+    postprocessors->execute(*access, info, unused);
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::print_progress(const unsigned int step,
+                             const StepReport  &report,
+                             const double       gi) const
+  {
+    const double       elapsed = context.wall_time();
+    std::ostringstream line;
+    line << "step " << step << "  t=" << std::fixed << std::setprecision(3) << t
+         << " (" << std::lround(100. * t / t_end) << "%)  cells "
+         << disc->triangulation.n_global_active_cells() << "  dofs "
+         << disc->dof_handler.n_dofs() << "  newton "
+         << report.newton_iterations << "  lin " << report.linear_iterations
+         << "  min J " << std::setprecision(2) << report.state.min_J << "  GI "
+         << gi << "  " << clock_string(elapsed) << " eta "
+         << clock_string(t > 0. ? elapsed * (t_end - t) / t : 0.);
+    context.pcout << line.str() << std::endl;
+  }
+
+
+
+  template <int dim>
+  std::string
+  Stage<dim>::run(Statistics &statistics, unsigned int &step)
+  {
+    const auto &growth = model->growth();
+    context.pcout << "sulcus: " << dim << "D, Q" << parameters.degree << ", "
+                  << disc->triangulation.n_global_active_cells() << " cells, "
+                  << disc->dof_handler.n_dofs() << " dofs, "
+                  << Utilities::MPI::n_mpi_processes(context.comm)
+                  << " MPI rank(s), " << disc->distance.n_simplices()
+                  << " surface simplices, schedule "
+                  << (growth.schedule == GrowthLaw<dim>::Schedule::rate
+                        ? "rate"
+                        : "ratio")
+                  << std::endl;
+
+    StepInfo info;
+    info.stage = index;
+    double gi  = 1.;
+    if (description.start == StageDescription::Start::scene)
+    {
+      state      = integrator->start(t);
+      info.step  = step;
+      info.t     = t;
+      info.state = state;
+      postprocessors->execute(*access, info, statistics);
+    }
+
+    while (t < t_end - 1e-12)
+    {
+      const StepReport report = integrator->advance(t, t_end);
+      if (!report.accepted)
+      {
+        info        = StepInfo();
+        info.stage  = index;
+        info.step   = step;
+        info.t      = t;
+        info.state  = state;
+        info.final  = true;
+        info.failed = true;
+        postprocessors->execute(*access, info, statistics);
+        context.timer.print_summary();
+        return report.failure;
+      }
+      t     = report.t;
+      state = report.state;
+      ++step;
+      info.step      = step;
+      info.t         = t;
+      info.report    = &report;
+      info.state     = state;
+      info.last_step = t >= t_end - 1e-12;
+      const StatisticsRow row
+        = postprocessors->execute(*access, info, statistics);
+      if (const auto g = row.find("gyrification_index"); g != row.end())
+        gi = g->second;
+      print_progress(step, report, gi);
+      if (adaptor)
+        adaptor->step_accepted(t, info.last_step, state.energy);
+      info.report = nullptr;
+    }
+    info.step      = step;
+    info.t         = t;
+    info.final     = true;
+    info.last_step = false;
+    postprocessors->execute(*access, info, statistics);
+    return std::string();
+  }
+
+
+
+  template <int dim>
+  const Scene<dim> &
+  Stage<dim>::scene() const
+  {
+    return *scene_;
+  }
+
+
+
+  template class Stage<2>;
+  template class Stage<3>;
+} // namespace sulcus
