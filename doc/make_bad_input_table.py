@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""Rewrite doc/bad_input.md from tests/bad_*.prm and their frozen outputs."""
+"""Rewrite doc/bad_input.md from tests/bad_input/bad_*.prm and their frozen
+outputs."""
 import glob
 import os
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 rows = []
-for prm in sorted(glob.glob(os.path.join(top, "tests", "bad_*.prm"))):
+for prm in sorted(glob.glob(os.path.join(top, "tests", "bad_input", "bad_*.prm"))):
     lines = open(prm).read().splitlines()
-    what = lines[0].replace("# Bad input: ", "").split(". sulcus")[0]
+    comment = " ".join(l[1:].strip() for l in lines
+                       if l.startswith("#") and not l.startswith("# test:"))
+    what = comment.replace("Bad input: ", "").split(". sulcus")[0]
+    what = what.split(". ")[0].rstrip(".")
     body = "<br>".join("`" + l.strip() + "`" for l in lines
                        if l.strip() and not l.startswith("#"))
     out = open(prm[:-4] + ".output").read().splitlines()
@@ -19,10 +23,10 @@ text = """# Bad input
 
 Every malformed parameter file gives one line on standard error,
 `sulcus: error: FILE:LINE: what is wrong`, and exit code 2; nothing is
-computed. Each row is a test in `tests/` (`bad_*.prm`, the expected output
+computed. Each row is a test in `tests/bad_input/` (`bad_*.prm`, the expected output
 in `bad_*.output`); the messages are copied from those outputs by
-`doc/make_bad_input_table.py`. Line numbers count the three comment lines
-at the top of each test file.
+`doc/make_bad_input_table.py`. Line numbers count the comment lines at the
+top of each test file.
 
 Checks happen in two layers: `ParameterReader` reads the file line by line
 against the declared parameters (syntax, unknown names, the pattern of each

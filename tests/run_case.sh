@@ -4,9 +4,12 @@
 #
 #   run_case.sh SULCUS NAME.prm
 #
+# A case with NAME.mpirun=N.output is started by the harness under mpirun
+# with N ranks: every rank runs this script, rank 0 collects the output and
+# the others only take part in the run.
+#
 # Lines of NAME.prm of the form "# test: KEY = VALUE" set
 #   exit = N    the expected exit code (default 0; 2 bad input, 3 failure)
-#   np = N      run under mpirun with N ranks (default: no mpirun)
 #   columns = a,b,c   the statistics.csv columns to compare (default: all
 #               but wall_time_s)
 #   screen = REGEX   also keep the screen lines that match REGEX (grep -E)
@@ -25,11 +28,19 @@ export SULCUS_TEST_DIR="$(dirname "$prm")"
 [ -n "$3" ] && export SULCUS_DATA_DIR="$3"
 key() { sed -n "s/^# *test: *$1 *= *\(.*\)$/\1/p" "$prm" | head -n 1; }
 expect=$(key exit); expect=${expect:-0}
-np=$(key np)
 columns=$(key columns)
 refinements=$(key refinements)
 screen=$(key screen)
 options=$(key options)
+
+# The MPI rank of this process (Open MPI, PMIx or MPICH); sulcus started
+# from here joins the same MPI job.
+rank=${OMPI_COMM_WORLD_RANK:-${PMIX_RANK:-${PMI_RANK:-0}}}
+if [ "$rank" != 0 ]; then
+  "$exe" $options --output-dir results "$prm" > /dev/null 2>&1
+  [ "$?" = "$expect" ] && exit 0
+  exit 1
+fi
 
 rm -rf results output
 
@@ -70,13 +81,7 @@ if [ -n "$refinements" ]; then
   exit 0
 fi
 
-if [ -n "$np" ]; then
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-    mpirun -np "$np" --oversubscribe "$exe" $options --output-dir results "$prm" \
-    > screen.log 2>&1
-else
-  "$exe" $options --output-dir results "$prm" > screen.log 2>&1
-fi
+"$exe" $options --output-dir results "$prm" > screen.log 2>&1
 code=$?
 
 dir=$(dirname "$prm")/

@@ -48,7 +48,7 @@ end
 subsection Discretization
   set Polynomial degree = $degree
 end
-subsection Time stepping
+subsection Time integration
   set End time = $end
   set Minimum step = 1e-7
   set Max cutbacks = 20

@@ -45,7 +45,7 @@ subsection Output
   set Interval = 0
   set Write solution = false
 end
-subsection Time stepping
+subsection Time integration
   set End time = $end
 end
 PRM

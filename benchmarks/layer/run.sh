@@ -30,7 +30,7 @@ echo "$cases" | while read -r name cortex period; do
   rm -rf "$dir" && mkdir -p "$dir"
   width=$(python3 -c "print($period * 0.05)")
   sed -e "s/set Cortex refinements *= *[0-9]*/set Cortex refinements      = $cortex/" \
-      -e "s/set Layer width *= *.*/set Layer width      = $width/" \
+      -e "s/set Width *= *.*/set Width            = $width/" \
       -e "s/set Interval = 0.1/set Interval = 0.05/" \
       "$top/parameter_files/layer_substrate_2d.prm" > "$dir/case.prm"
   timeout "$limit" "$build/sulcus" --output-dir "$dir/out" "$dir/case.prm" \

@@ -35,7 +35,7 @@ for d in sorted(glob.glob(os.path.join(sys.argv[1], "*"))):
     name = os.path.basename(d)
     rows = list(csv.DictReader(open(os.path.join(d, "out", "statistics.csv"))))
     prm = open(os.path.join(d, "case.prm")).read()
-    width = float(prm.split("Layer width")[1].split("=")[1].split()[0])
+    width = float(prm.split("set Width")[1].split("=")[1].split()[0])
     cortex = prm.split("Cortex refinements")[1].split("=")[1].split()[0]
     onset = next((r for r in rows
                   if float(r["gyrification_index"]) - 1 > 1e-4), None)

@@ -27,14 +27,14 @@ case_prm() {
   cat > "$work/case.prm" <<PRM
 set Dimension = 3
 subsection Scene
-  set Type      = mesh
-  set Mesh file = \${SULCUS_DATA_DIR}/yin2025/$1
-end
-subsection Mesh import
-  set Surface cell size  = $2
-  set Interior cell size = 0.4
-  set Fine band depth    = 0.1
+  set Type = mesh
+  subsection Mesh
+    set File               = \${SULCUS_DATA_DIR}/yin2025/$1
+    set Surface cell size  = $2
+    set Interior cell size = 0.4
+    set Fine band depth    = 0.1
 $4
+  end
 end
 subsection Mesh refinement
   set Global refinements = $3

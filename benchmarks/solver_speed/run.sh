@@ -28,7 +28,7 @@ run_case() {
 subsection Linear solver
   set Type = $solver
 end
-subsection Time stepping
+subsection Time integration
   set End time = 0.2
 end
 subsection Output

@@ -120,7 +120,7 @@ namespace sulcus
                             && n_dofs <= prm.direct_threshold);
     if (direct)
     {
-      SolverControl                  control(1, 0.);
+      SolverControl                  control(1, 0., false, false);
       TrilinosWrappers::SolverDirect solver(
         control,
         TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
@@ -134,7 +134,7 @@ namespace sulcus
     const double target = tolerance * rhs.l2_norm();
     if (prm.type != LinearSolverParameters::Type::gmres)
     {
-      SolverControl control(prm.max_iterations, target);
+      SolverControl control(prm.max_iterations, target, false, false);
       SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
       // CG's step length α = r·z / p·Ap is negative exactly when p is a
       // direction of negative curvature (the AMG preconditioner is SPD).
@@ -171,7 +171,7 @@ namespace sulcus
           throw;
       }
     }
-    SolverControl control(prm.max_iterations, target);
+    SolverControl control(prm.max_iterations, target, false, false);
     SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
       control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100));
     x = 0.;

@@ -12,7 +12,7 @@ namespace sulcus
    * the summary to standard output (one JSON object with --json) and
    * warnings about repaired input to standard error. Bad input is thrown
    * as InputError; the executable turns that into one error line and exit
-   * code 2. The contract is in DESIGN.md section 2 and doc/morphometry.md.
+   * code 2. The contract is in doc/morphometry.md and doc/disk_maps.md.
    */
   int
   run_morph_command(const std::vector<std::string> &args);

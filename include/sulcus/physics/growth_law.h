@@ -35,7 +35,7 @@ namespace sulcus
 
   /**
    * The tangential growth stretch s(X, t) of G = s I + (1 - s) N⊗N in the
-   * two schedules of DESIGN.md §3:
+   * two schedules of doc/theory.md:
    *
    * - "ratio" (the paper's Eq. 7 read literally): g = g_w(t) + m σ(d, t)
    *   (g_g(t) - g_w(t)), s = √g;

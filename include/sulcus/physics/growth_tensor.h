@@ -10,7 +10,7 @@ namespace sulcus
   using namespace dealii;
 
   /**
-   * The growth tensor of DESIGN.md §3, G = s I + (1 - s) N⊗N: a tangential
+   * The growth tensor of doc/theory.md, G = s I + (1 - s) N⊗N: a tangential
    * stretch s (s = √g in the paper's "ratio" form) and none along the unit
    * normal N to the outer surface. In 2D it acts in the plane; the
    * out-of-plane direction of the plane-strain body does not grow.

@@ -36,7 +36,7 @@ namespace sulcus
 
   /**
    * The compressible neo-Hookean law of the paper applied to the elastic
-   * part A = F G⁻¹ of the multiplicative split F = A G (DESIGN.md §3):
+   * part A = F G⁻¹ of the multiplicative split F = A G (doc/theory.md):
    *
    *   W(A) = μ/2 (J_A^(-2/3) tr(AᵀA) - 3) + K/2 (J_A - 1)²,
    *   P    = det G · ∂W/∂A · G⁻ᵀ,

@@ -20,7 +20,7 @@ namespace sulcus
   using namespace dealii;
 
   /**
-   * The inner solve K du = -R of each Newton step (DESIGN.md §4): a direct
+   * The inner solve K du = -R of each Newton step (doc/theory.md): a direct
    * solver (Trilinos Amesos KLU) for small problems, or CG preconditioned
    * by Trilinos ML smoothed-aggregation AMG whose near-null space is the
    * rigid-body modes (3 in 2D, 6 in 3D), with GMRES as fallback when CG

@@ -37,7 +37,7 @@
 
 #include <random>
 
-#include "tests.h"
+#include "../tests.h"
 
 using namespace dealii;
 using namespace sulcus;

@@ -1,0 +1,323 @@
+// sulcus-morph similarity: s_p of two surfaces through their disk maps,
+// registered by landmarks or aligned by axis and position.
+
+#include <sulcus/base/input_error.h>
+#include <sulcus/morph/command_tools.h>
+#include <sulcus/morph/disk_commands.h>
+#include <sulcus/morph/disk_map.h>
+#include <sulcus/morph/landmark_map.h>
+#include <sulcus/morph/similarity.h>
+
+#include "disk_command_tools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sulcus
+{
+  namespace
+  {
+    using namespace command_tools;
+    using namespace disk_command_tools;
+
+    /**
+     * Without landmarks, each disk is turned so that the coordinate
+     * @p axis of the surface increases towards +1 in the disk: the rotation
+     * then follows the brains' common orientation, not their fields.
+     */
+    void
+    orient_by_axis(const TriangleMesh &mesh, PlanarMap &z, unsigned int axis)
+    {
+      double mean = 0;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+        mean += mesh.vertex(v)[axis] / mesh.n_vertices();
+      Complex direction = 0;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+        direction += (mesh.vertex(v)[axis] - mean) * z[v];
+      if (std::abs(direction) > 0)
+        for (auto &w : z)
+          w *= std::conj(direction) / std::abs(direction);
+    }
+
+    /**
+     * Position alignment without landmarks: surfaces in a common frame
+     * (a remeshed or smoothed copy, two hemispheres with one mirrored,
+     * a simulation against its initial brain) have corresponding points
+     * close in space. B's bounding box is mapped onto A's (per axis), up to
+     * 2000 vertices of A are paired with their nearest vertex of B, and A's
+     * disk is moved by the disk automorphism that best sends each onto its
+     * partner's disk position. Returns the mean disk distance left.
+     */
+    double
+    align_by_position(const TriangleMesh          &a,
+                      PlanarMap                   &za,
+                      const TriangleMesh          &b,
+                      const PlanarMap             &zb,
+                      std::vector<LandmarkTarget> &pairs,
+                      const unsigned int           n_pairs)
+    {
+      const auto box_a = a.bounding_box(), box_b = b.bounding_box();
+      const auto to_a = [&](const dealii::Point<3> &p)
+      {
+        dealii::Point<3> q;
+        for (unsigned int d = 0; d < 3; ++d)
+        {
+          const double wb = box_b.second[d] - box_b.first[d],
+                       wa = box_a.second[d] - box_a.first[d];
+          q[d]            = box_a.first[d]
+                 + (wb > 0 ? (p[d] - box_b.first[d]) / wb * wa : 0.5 * wa);
+        }
+        return q;
+      };
+      // Buckets of B's vertices, about two per cell.
+      const double extent = std::max({box_a.second[0] - box_a.first[0],
+                                      box_a.second[1] - box_a.first[1],
+                                      box_a.second[2] - box_a.first[2],
+                                      1e-300});
+      const double cell = extent / std::max(1., std::cbrt(b.n_vertices() / 2.));
+      std::map<std::array<int, 3>, std::vector<unsigned int>> buckets;
+      const auto key = [&](const dealii::Point<3> &p)
+      {
+        return std::array<int, 3>{
+          {int(std::floor((p[0] - box_a.first[0]) / cell)),
+           int(std::floor((p[1] - box_a.first[1]) / cell)),
+           int(std::floor((p[2] - box_a.first[2]) / cell))}};
+      };
+      std::vector<dealii::Point<3>> moved(b.n_vertices());
+      for (unsigned int v = 0; v < b.n_vertices(); ++v)
+        buckets[key(moved[v] = to_a(b.vertex(v)))].push_back(v);
+      const auto nearest = [&](const dealii::Point<3> &p)
+      {
+        const auto   k      = key(p);
+        unsigned int best   = 0;
+        double       best_d = 1e300;
+        for (int r = 0;; ++r)
+        {
+          for (int i = -r; i <= r; ++i)
+            for (int j = -r; j <= r; ++j)
+              for (int l = -r; l <= r; ++l)
+              {
+                if (std::max({std::abs(i), std::abs(j), std::abs(l)}) != r)
+                  continue;
+                const auto it = buckets.find({{k[0] + i, k[1] + j, k[2] + l}});
+                if (it == buckets.end())
+                  continue;
+                for (const unsigned int v : it->second)
+                  if (moved[v].distance_square(p) < best_d)
+                    best_d = moved[v].distance_square(p), best = v;
+              }
+          if (best_d < 1e300 && std::sqrt(best_d) <= r * cell)
+            return best;
+          if (r > 1000)
+            return best;
+        }
+      };
+      pairs.clear();
+      const unsigned int stride = std::max(1u, a.n_vertices() / n_pairs);
+      for (unsigned int v = 0; v < a.n_vertices(); v += stride)
+        if (!a.on_boundary(v))
+          pairs.push_back({v, zb[nearest(a.vertex(v))]});
+      const DiskAutomorphism m = fit_disk_automorphism(za, pairs);
+      for (auto &w : za)
+        w = m(w);
+      double left = 0;
+      for (const auto &p : pairs)
+        left += std::abs(za[p.vertex] - p.target) / pairs.size();
+      return left;
+    }
+
+    std::vector<std::vector<dealii::Point<3>>>
+    curves_in_disk(const LandmarkCurves &curves, const PlanarMap &z)
+    {
+      std::vector<std::vector<dealii::Point<3>>> lines;
+      for (const auto &c : curves)
+      {
+        lines.emplace_back();
+        for (const unsigned int v : c)
+          lines.back().emplace_back(z[v].real(), z[v].imag(), 0.);
+      }
+      return lines;
+    }
+  } // namespace
+
+
+
+  int
+  similarity_command(const std::vector<std::string> &args)
+  {
+    const CommandLine cl(args,
+                         disk_flags(),
+                         disk_options({"--landmarks-a",
+                                       "--landmarks-b",
+                                       "--pin-spacing",
+                                       "--qc-iterations",
+                                       "--qc-smoothing",
+                                       "--qc-cap",
+                                       "--field",
+                                       "--mirror-b",
+                                       "--interpolation",
+                                       "--null-samples",
+                                       "--seed",
+                                       "--align-axis",
+                                       "--align",
+                                       "--out",
+                                       "--png"}));
+    cl.expect_positional(2,
+                         "sulcus-morph similarity A B [--landmarks-a FA "
+                         "--landmarks-b FB] [--field SI|Hrescaled] "
+                         "[--mirror-b x|y|z] [--interpolation "
+                         "barycentric|nearest]");
+    const std::string field = cl.value("--field", "SI");
+    if (field != "SI" && field != "Hrescaled")
+      throw InputError("<command line>",
+                       0,
+                       "--field must be SI or Hrescaled (fields in [-1, 1]), "
+                       "not '"
+                         + field + "'");
+    if (cl.has("--landmarks-a") != cl.has("--landmarks-b"))
+      throw InputError("<command line>",
+                       0,
+                       "landmarks need both --landmarks-a and --landmarks-b");
+    const Interpolation interpolation
+      = parse_interpolation(cl.value("--interpolation", "barycentric"));
+    const unsigned int samples = cl.integer("--null-samples", 16, 1, 10000);
+    const unsigned int seed    = cl.integer("--seed", 1, 0, 1u << 30);
+
+    const std::string &file_a = cl.positional()[0],
+                      &file_b = cl.positional()[1];
+    MappedSurface a           = map_surface(cl, file_a);
+    MappedSurface b      = map_surface(cl, file_b, cl.value("--mirror-b", ""));
+    const auto   &mesh_a = *a.analysed.mesh, &mesh_b = *b.analysed.mesh;
+
+    PlanarMap      za = a.map.z, zb = b.map.z;
+    JsonObject     registration;
+    LandmarkCurves curves_a, curves_b;
+    double         landmark_error = 0;
+    if (cl.has("--landmarks-a"))
+    {
+      double shift_a = 0, shift_b = 0;
+      curves_a
+        = locate_landmarks(read_landmark_file(cl.value("--landmarks-a", ""),
+                                              a.prepared.file_points.size()),
+                           a.prepared.file_points,
+                           mesh_a,
+                           shift_a);
+      curves_b
+        = locate_landmarks(read_landmark_file(cl.value("--landmarks-b", ""),
+                                              b.prepared.file_points.size()),
+                           b.prepared.file_points,
+                           mesh_b,
+                           shift_b);
+      // Pins about every --pin-spacing mean edge lengths (default 3).
+      const double edge
+        = mean_edge_length(mesh_a.vertices(), mesh_a.triangles());
+      const auto targets
+        = landmark_targets(mesh_a,
+                           curves_a,
+                           mesh_b,
+                           curves_b,
+                           zb,
+                           cl.value("--landmarks-a", ""),
+                           edge * cl.number("--pin-spacing", 3, 0, 1e6));
+      RegistrationOptions qc;
+      qc.max_iterations
+        = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
+      qc.smoothing_passes
+        = cl.integer("--qc-smoothing", qc.smoothing_passes, 0, 1000);
+      qc.mu_cap = cl.number("--qc-cap", qc.mu_cap, 0, 0.999);
+      PlanarMap          aligned;
+      const Registration r
+        = register_landmarks(mesh_a, za, targets, qc, aligned);
+      za             = r.z;
+      landmark_error = r.landmark_error;
+      registration.add("landmark_vertices", unsigned(targets.size()))
+        .add("landmark_shift", std::max(shift_a, shift_b))
+        .add("landmark_error_initial", r.landmark_error_initial)
+        .add("landmark_error_aligned", r.landmark_error_aligned)
+        .add("iterations", r.iterations)
+        .add("flips", r.flips)
+        .add("untangled_vertices", r.untangled_vertices)
+        .add("mean_abs_mu", r.mean_abs_mu)
+        .add("max_abs_mu", r.max_abs_mu);
+      a.analysed.seconds["registration"] = r.seconds;
+    }
+    else
+    {
+      // Both disks turned by the long axis first (that alone is the
+      // "axis" alignment), then A moved onto B by position ("position",
+      // the default).
+      const auto   box  = mesh_a.bounding_box();
+      unsigned int axis = 0;
+      for (unsigned int d = 1; d < 3; ++d)
+        if (box.second[d] - box.first[d] > box.second[axis] - box.first[axis])
+          axis = d;
+      if (cl.has("--align-axis"))
+        axis = parse_axis(cl.value("--align-axis", ""), "--align-axis");
+      orient_by_axis(mesh_a, za, axis);
+      orient_by_axis(mesh_b, zb, axis);
+      const std::string align = cl.value("--align", "position");
+      if (align != "position" && align != "axis")
+        throw InputError("<command line>",
+                         0,
+                         "--align must be position or axis, not '" + align
+                           + "'");
+      registration.add("align", align)
+        .add("align_axis", std::string(1, char('x' + axis)));
+      std::vector<LandmarkTarget> pairs;
+      if (align == "position")
+        registration.add(
+          "position_misfit",
+          align_by_position(mesh_a, za, mesh_b, zb, pairs, 2000));
+    }
+
+    const PlanarLocator locator(mesh_b.triangles(), zb);
+    const auto         &ia = field_values(a.analysed, field);
+    const auto         &ib = field_values(b.analysed, field);
+    const auto          pulled
+      = interpolate_field(locator, mesh_b.triangles(), ib, za, interpolation);
+    const SimilarityIndices s    = similarity_indices(ia, pulled);
+    const SimilarityIndices null = null_baseline(
+      locator, mesh_b.triangles(), ib, ia, za, interpolation, samples, seed);
+
+    std::vector<double> difference(ia.size());
+    for (std::size_t v = 0; v < ia.size(); ++v)
+      difference[v] = ia[v] - pulled[v];
+    auto lines = curves_in_disk(curves_a, za);
+    for (const auto &c : curves_in_disk(curves_b, zb))
+      lines.push_back(c);
+    write_disk_outputs(cl,
+                       a.analysed,
+                       za,
+                       a.distortion,
+                       lines,
+                       {{"B_" + field, &pulled}, {"difference", &difference}});
+
+    JsonObject j;
+    j.add("field", field)
+      .add("interpolation", cl.value("--interpolation", "barycentric"))
+      .add("n_vertices_a", mesh_a.n_vertices())
+      .add("n_vertices_b", mesh_b.n_vertices())
+      .add("repairs_a", a.prepared.notes)
+      .add("repairs_b", b.prepared.notes)
+      .add("s_p1", s.p1)
+      .add("s_p2", s.p2)
+      .add("s_pinf", s.pinf)
+      .add("null_p1", null.p1)
+      .add("null_p2", null.p2)
+      .add("null_pinf", null.pinf)
+      .add("null_samples", samples)
+      .add("landmark_error", landmark_error)
+      .add("registration", registration)
+      .add("disk_a", distortion_summary(a.map, a.distortion))
+      .add("disk_b", distortion_summary(b.map, b.distortion));
+    std::map<std::string, double> seconds;
+    for (const auto &[k, v] : a.analysed.seconds)
+      seconds[k + "_a"] = v;
+    for (const auto &[k, v] : b.analysed.seconds)
+      seconds[k + "_b"] = v;
+    add_timings(cl, seconds, j);
+    report(cl, j);
+    return 0;
+  }
+} // namespace sulcus

@@ -1,0 +1,3 @@
+# Unit checks compiled against the library (see ../CMakeLists.txt).
+set(TEST_LIBRARIES sulcus_lib)
+deal_ii_pickup_tests()

@@ -1,0 +1,563 @@
+// Unit checks of the model layer and of its extension points
+// (doc/architecture.md), in one executable:
+//  1. a term registered here, in this file only, is picked up by the Model:
+//     the summed potential, residual and tangent of all terms (elastic
+//     growth, pseudo-viscosity, the test term with its non-local coupling)
+//     agree with central finite differences, and the coupling it declared
+//     is in the sparsity pattern;
+//  2. a postprocessor registered here runs at its own cadence;
+//  3. the per-point history (pre-strain) survives random refinement and
+//     coarsening exactly for fields the element represents (Q1, Q2);
+//  4. the pre-strain enters the elastic law as A = F A0 G^-1: an identity
+//     pre-strain changes nothing, and a pre-strain equal to the growth
+//     leaves the grown body stress free;
+//  5. the stage driver: two stages, the second carrying the state of the
+//     first, give the statistics of one long stage.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <sulcus/base/parameter_reader.h>
+#include <sulcus/geometry/scene.h>
+#include <sulcus/model/discretisation.h>
+#include <sulcus/model/model.h>
+#include <sulcus/postprocess/postprocessor.h>
+#include <sulcus/refinement/solution_transfer.h>
+#include <sulcus/simulator/problem_parameters.h>
+#include <sulcus/simulator/simulator.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace dealii;
+using namespace sulcus;
+
+namespace
+{
+  /**
+   * A test-only term: a spring of stiffness k between the x-displacements
+   * of two distant vertices, E = k/2 (u_a - u_b)². It couples DoFs that
+   * share no cell, so it exercises assemble_global() and coupled_dofs().
+   * Serial only: it reads both DoFs from the local vector.
+   */
+  template <int dim>
+  class TestSpringTerm : public Term<dim>
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Test spring");
+      prm.declare_entry("Stiffness", "0", Patterns::Double(0.), "");
+      prm.leave_subsection();
+    }
+
+    std::string
+    name() const override
+    {
+      return "test spring";
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      prm.enter_subsection("Test spring");
+      k = prm.get_double("Stiffness");
+      prm.leave_subsection();
+    }
+
+    void
+    initialize(const ModelAccess<dim> &a) override
+    {
+      access = &a;
+    }
+
+    bool
+    enabled() const override
+    {
+      return k > 0.;
+    }
+
+    void
+    reinit() override
+    {
+      const auto &dofs    = access->discretisation.dof_handler;
+      double      best[2] = {1e300, 1e300};
+      for (const auto &cell : dofs.active_cell_iterators())
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int s = 0; s < 2; ++s)
+          {
+            Point<dim> target;
+            target[0] = s == 0 ? -0.5 : 0.5;
+            if (cell->vertex(v).distance(target) < best[s])
+            {
+              best[s] = cell->vertex(v).distance(target);
+              ends[s] = cell->vertex_dof_index(v, 0);
+            }
+          }
+    }
+
+    bool
+    assemble_global(const TrilinosWrappers::MPI::Vector &u,
+                    const bool                           with_matrix,
+                    const AddLocal                      &add,
+                    double                              &energy) override
+    {
+      const double       stretch = u(ends[0]) - u(ends[1]);
+      FullMatrix<double> m(2, 2);
+      Vector<double>     r(2);
+      r(0) = k * stretch;
+      r(1) = -k * stretch;
+      if (with_matrix)
+      {
+        m(0, 0) = m(1, 1) = k;
+        m(0, 1) = m(1, 0) = -k;
+      }
+      add({ends[0], ends[1]}, m, r);
+      energy += 0.5 * k * stretch * stretch;
+      return true;
+    }
+
+    std::vector<std::vector<types::global_dof_index>>
+    coupled_dofs() const override
+    {
+      return {{ends[0], ends[1]}};
+    }
+
+    double                  k       = 0.;
+    const ModelAccess<dim> *access  = nullptr;
+    types::global_dof_index ends[2] = {0, 0};
+  };
+
+  /** The steps at which the test-only postprocessor ran, by stage. */
+  std::map<unsigned int, std::vector<unsigned int>> counted_steps;
+
+  template <int dim>
+  class TestCounter : public StatisticsPostprocessor<dim>
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm)
+    {
+      StatisticsPostprocessor<dim>::declare_cadence(prm,
+                                                    "Test counter",
+                                                    "a count of calls");
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override
+    {
+      this->parse_cadence(prm, "Test counter");
+    }
+
+    void
+    execute(PostprocessAccess<dim> &,
+            const StepInfo &info,
+            StatisticsRow &) override
+    {
+      counted_steps[info.stage].push_back(info.step);
+    }
+  };
+} // namespace
+
+// The registrations: the whole of what adding a term or a postprocessor
+// takes besides its class.
+SULCUS_REGISTER_TERM(TestSpringTerm, "test spring", "a test spring.", 10)
+SULCUS_REGISTER_POSTPROCESSOR(TestCounter, "test counter", "counts calls.", 5)
+
+namespace
+{
+  std::mt19937 rng(7);
+
+  double
+  uniform(const double a, const double b)
+  {
+    return a + (b - a) * (rng() / 4294967296.0);
+  }
+
+  const char *const disk = R"(
+set Dimension = 2
+subsection Scene
+  subsection Ellipsoid
+    set Semi-axes = 1, 0.8
+  end
+end
+subsection Mesh refinement
+  set Global refinements = 3
+  set Cortex refinements = 0
+end
+subsection Cortex
+  set Thickness = 0.1
+end
+subsection Time integration
+  set Viscosity = 1
+end
+subsection Test spring
+  set Stiffness = 0.5
+end
+)";
+
+  /** A parameter handler with every parameter of sulcus, and @p text. */
+  void
+  read(ParameterHandler &prm, const std::string &text)
+  {
+    ProblemParameters::declare_parameters(prm);
+    ParameterReader reader(prm);
+    reader.read_string(text, "test.prm");
+  }
+
+  /** The disk of @p text on one discretisation, with its model. */
+  struct Setup
+  {
+    explicit Setup(const std::string &text)
+        : timer(MPI_COMM_WORLD,
+                screen,
+                TimerOutput::never,
+                TimerOutput::wall_times)
+        , disc(MPI_COMM_WORLD, 1)
+    {
+      read(prm, text);
+      parameters.parse_parameters(prm);
+      scene = Scene<2>::create(prm);
+      model
+        = std::make_unique<Model<2>>(prm, parameters.profile, *scene, timer);
+      scene->create_coarse_mesh(disc.triangulation);
+      parameters.initial_refinement.apply(disc.triangulation, *scene, 0.1);
+      disc.update_distance(*scene);
+      disc.setup_dofs(*scene);
+      model->initialize(disc);
+      model->reinit();
+    }
+
+    ParameterHandler          prm;
+    ProblemParameters         parameters;
+    std::ostringstream        screen;
+    TimerOutput               timer;
+    Discretisation<2>         disc;
+    std::unique_ptr<Scene<2>> scene;
+    std::unique_ptr<Model<2>> model;
+  };
+
+  /** A random vector of amplitude @p a, zero at the constrained DoFs. */
+  TrilinosWrappers::MPI::Vector
+  random_vector(const Discretisation<2> &disc, const double a)
+  {
+    TrilinosWrappers::MPI::Vector v;
+    disc.reinit_owned(v);
+    for (const auto i : disc.owned_dofs)
+      v(i) = uniform(-a, a);
+    v.compress(VectorOperation::insert);
+    disc.constraints.set_zero(v);
+    return v;
+  }
+
+  void
+  check_term_registration()
+  {
+    Setup     s(disk);
+    Model<2> &model = *s.model;
+    deallog << "terms:";
+    for (const auto &t : model.terms())
+      deallog << " '" << t->name() << "'";
+    deallog << std::endl;
+
+    model.set_time(0.3, 0.01);
+    TrilinosWrappers::SparsityPattern pattern;
+    model.make_sparsity_pattern(pattern);
+    TrilinosWrappers::SparseMatrix tangent(pattern);
+    TrilinosWrappers::MPI::Vector  residual, r_plus, r_minus, u, u_old;
+    for (auto *v : {&residual, &r_plus, &r_minus})
+      s.disc.reinit_owned(*v);
+    u_old = random_vector(s.disc, 1e-3);
+    model.set_previous_state(u_old);
+    u                = random_vector(s.disc, 1e-2);
+    const Assembly a = model.assemble(u, residual, &tangent);
+
+    const TrilinosWrappers::MPI::Vector v   = random_vector(s.disc, 1.);
+    const double                        eps = 1e-6;
+    TrilinosWrappers::MPI::Vector       w   = u;
+    w.add(eps, v);
+    const Assembly plus = model.assemble(w, r_plus, nullptr);
+    w.add(-2. * eps, v);
+    const Assembly minus = model.assemble(w, r_minus, nullptr);
+
+    TrilinosWrappers::MPI::Vector Kv(r_plus);
+    tangent.vmult(Kv, v);
+    r_plus -= r_minus;
+    r_plus /= 2. * eps;
+    r_plus -= Kv;
+    const double tangent_error = r_plus.l2_norm() / Kv.l2_norm();
+    const double dPi = (plus.potential - minus.potential) / (2. * eps);
+    const double residual_error = std::abs(dPi - residual * v) / std::abs(dPi);
+    const auto  &spring
+      = dynamic_cast<const TestSpringTerm<2> &>(*model.terms().back());
+    deallog << "valid state: " << (a.valid ? "yes" : "NO")
+            << "; tangent = d residual (central differences), relative error "
+               "< 1e-6: "
+            << (tangent_error < 1e-6 ? "yes" : "NO")
+            << "; residual = d potential, relative error < 1e-6: "
+            << (residual_error < 1e-6 ? "yes" : "NO") << std::endl;
+    deallog << "the spring's coupling of two distant DoFs is in the tangent: "
+            << (tangent.el(spring.ends[0], spring.ends[1]) == -spring.k ? "yes"
+                                                                        : "NO")
+            << std::endl;
+  }
+
+  /** A linear field per component of the pre-strain. */
+  template <int dim>
+  Tensor<2, dim>
+  linear_prestrain(const Point<dim> &x)
+  {
+    Tensor<2, dim> A;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        A[i][j] = (i == j ? 1. : 0.) + 0.1 * (i + 1) * x[0] - 0.05 * j * x[1];
+    return A;
+  }
+
+  void
+  check_history_transfer(const unsigned int degree)
+  {
+    // A flat mesh: SolutionTransfer carries fields in the cells' reference
+    // coordinates, so on curved manifolds new vertices move off what the
+    // parents' mapping represents.
+    Setup             s(disk);
+    Discretisation<2> disc(MPI_COMM_WORLD, degree);
+    GridGenerator::hyper_cube(disc.triangulation, -1., 1.);
+    disc.triangulation.refine_global(2);
+    disc.distance.reinit(disc.triangulation, {0});
+    disc.dof_handler.distribute_dofs(disc.fe);
+    MaterialPoints<2> points;
+    const auto        fill = [&]()
+    {
+      points.reinit(disc.dof_handler,
+                    disc.mapping,
+                    disc.quadrature,
+                    disc.distance,
+                    s.model->growth());
+    };
+    fill();
+    const auto at_points = [&](const auto &f)
+    {
+      FEValues<2> fe_values(disc.mapping,
+                            disc.fe,
+                            disc.quadrature,
+                            update_quadrature_points);
+      for (const auto &cell : disc.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int q = 0; q < disc.quadrature.size(); ++q)
+            f(points.index(cell->active_cell_index(), q),
+              fe_values.quadrature_point(q));
+        }
+    };
+    std::vector<Tensor<2, 2>> A(disc.triangulation.n_active_cells()
+                                * disc.quadrature.size());
+    at_points([&](const unsigned int k, const Point<2> &x)
+              { A[k] = linear_prestrain(x); });
+    points.set_prestrain(A);
+    for (unsigned int cycle = 0; cycle < 3; ++cycle)
+    {
+      for (const auto &cell : disc.triangulation.active_cell_iterators())
+      {
+        const double r = uniform(0., 1.);
+        if (r < 0.3)
+          cell->set_refine_flag();
+        else if (r > 0.6 && cell->level() > 1)
+          cell->set_coarsen_flag();
+      }
+      disc.triangulation.prepare_coarsening_and_refinement();
+      HistoryTransfer<2> history(disc.dof_handler,
+                                 disc.quadrature,
+                                 degree,
+                                 points);
+      refine_with_transfer<2>(disc.triangulation,
+                              {{&history.field_dof_handler(),
+                                {&history.field()}}},
+                              [&]()
+                              {
+                                history.distribute_dofs();
+                                disc.dof_handler.distribute_dofs(disc.fe);
+                                fill();
+                              });
+      history.finish(points);
+    }
+    double error = 0.;
+    at_points(
+      [&](const unsigned int k, const Point<2> &x)
+      {
+        error
+          = std::max(error, (points.prestrain(k) - linear_prestrain(x)).norm());
+      });
+    deallog << "Q" << degree << ": a linear pre-strain after 3 cycles of "
+            << "random refine and coarsen ("
+            << disc.triangulation.n_global_active_cells()
+            << " cells), max error < 1e-12: " << (error < 1e-12 ? "yes" : "NO")
+            << std::endl;
+  }
+
+  void
+  check_prestrain()
+  {
+    Setup     s(disk);
+    Model<2> &model = *s.model;
+    model.set_time(0.5, 0.);
+    TrilinosWrappers::MPI::Vector u, residual;
+    s.disc.reinit_owned(residual);
+    u                   = random_vector(s.disc, 1e-2);
+    const Assembly bare = model.assemble(u, residual, nullptr);
+
+    const unsigned int n = model.points().growth_tensors().size();
+    Tensor<2, 2>       identity;
+    identity[0][0] = identity[1][1] = 1.;
+    model.points().set_prestrain(std::vector<Tensor<2, 2>>(n, identity));
+    const Assembly with_identity = model.assemble(u, residual, nullptr);
+    deallog << "an identity pre-strain changes neither the energy nor the "
+               "residual (relative 1e-14): "
+            << (std::abs(with_identity.energy - bare.energy)
+                      <= 1e-14 * std::abs(bare.energy)
+                    && std::abs(with_identity.residual_norm
+                                - bare.residual_norm)
+                         <= 1e-14 * bare.residual_norm
+                  ? "yes"
+                  : "NO")
+            << std::endl;
+
+    // A0 = G: the elastic part F A0 G⁻¹ is the identity at u = 0.
+    std::vector<Tensor<2, 2>> grown(n);
+    for (unsigned int k = 0; k < n; ++k)
+      grown[k] = model.points().growth(k).tensor();
+    model.points().set_prestrain(grown);
+    u                      = 0.;
+    const Assembly relaxed = model.assemble(u, residual, nullptr);
+    model.points().set_prestrain({});
+    const Assembly stressed = model.assemble(u, residual, nullptr);
+    deallog << "a pre-strain equal to the growth leaves the grown body "
+               "stress free: energy "
+            << (std::abs(relaxed.energy) < 1e-12 ? "0" : "NOT 0")
+            << ", |R| / |R without it| < 1e-12: "
+            << (relaxed.residual_norm < 1e-12 * stressed.residual_norm ? "yes"
+                                                                       : "NO")
+            << std::endl;
+  }
+
+  /** The rows of a statistics.csv: column name to values. */
+  std::map<std::string, std::vector<double>>
+  read_statistics(const std::string &file)
+  {
+    std::ifstream                              in(file);
+    std::string                                line;
+    std::vector<std::string>                   names;
+    std::map<std::string, std::vector<double>> columns;
+    std::getline(in, line);
+    std::istringstream header(line);
+    for (std::string n; std::getline(header, n, ',');)
+      names.push_back(n);
+    while (std::getline(in, line))
+    {
+      std::istringstream row(line);
+      std::string        value;
+      for (unsigned int c = 0;
+           c < names.size() && std::getline(row, value, ',');
+           ++c)
+        columns[names[c]].push_back(value.empty() ? 0. : std::stod(value));
+    }
+    return columns;
+  }
+
+  void
+  check_stages()
+  {
+    const std::string                          text = std::string(disk) + R"(
+subsection Time integration
+  set Initial step       = 0.025
+  set Maximum step       = 0.025
+  set Step growth factor = 1
+end
+subsection Linear solver
+  set Type = direct
+end
+subsection Postprocessors
+  subsection Test counter
+    set Every = 3
+  end
+end
+subsection Output
+  set Write solution = false
+  set Write surface  = false
+end
+)";
+    std::map<std::string, std::vector<double>> results[2];
+    for (unsigned int run = 0; run < 2; ++run)
+    {
+      ParameterHandler prm;
+      read(prm, text);
+      ProblemParameters parameters;
+      parameters.parse_parameters(prm);
+      std::vector<StageDescription> stages(run == 0 ? 1 : 2);
+      stages[0].end_time = run == 0 ? 0.2 : 0.1;
+      if (run == 1)
+      {
+        stages[1].start    = StageDescription::Start::previous;
+        stages[1].end_time = 0.2;
+      }
+      const std::string dir = "stages-" + std::to_string(run);
+      std::filesystem::create_directories(dir);
+      std::ostringstream screen;
+      counted_steps.clear();
+      {
+        Simulator<2>      simulator(parameters, prm, stages, dir, screen);
+        const std::string failure = simulator.run();
+        if (!failure.empty())
+          deallog << "run " << run << " failed: " << failure << std::endl;
+      }
+      deallog << (run == 0 ? "one stage" : "two stages")
+              << ", the test counter (every 3 steps) ran at steps:";
+      for (const auto &[stage, steps] : counted_steps)
+      {
+        deallog << " stage " << stage << ":";
+        for (const unsigned int k : steps)
+          deallog << ' ' << k;
+      }
+      deallog << std::endl;
+      results[run] = read_statistics(dir + "/statistics.csv");
+    }
+    const auto &one = results[0], &two = results[1];
+    double      worst = 0.;
+    const auto &e1 = one.at("elastic_energy"), &e2 = two.at("elastic_energy");
+    for (unsigned int i = 0; i < std::min(e1.size(), e2.size()); ++i)
+      worst = std::max(worst, std::abs(e1[i] - e2[i]) / std::abs(e1.back()));
+    deallog << "rows: " << e1.size() << " and " << e2.size()
+            << "; stage column of the two-stage run: "
+            << two.at("stage").front() << " ... " << two.at("stage").back()
+            << "; t at the end: " << one.at("t").back() << " and "
+            << two.at("t").back()
+            << "; elastic energy of every row equal to 1e-10: "
+            << (e1.size() == e2.size() && worst < 1e-10 ? "yes" : "NO")
+            << std::endl;
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog(6);
+  check_term_registration();
+  check_history_transfer(1);
+  check_history_transfer(2);
+  check_prestrain();
+  check_stages();
+}
