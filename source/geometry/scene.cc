@@ -6,16 +6,13 @@ namespace sulcus
   void
   Scene<dim>::declare_parameters(ParameterHandler &prm)
   {
-    using List = PluginList<Scene<2>>;
-    prm.enter_subsection("Scene");
-    prm.declare_entry("Type",
-                      "ellipsoid",
-                      Patterns::Selection(List::pattern()),
-                      "The geometry and its supports; each has a subsection "
-                      "of its own below. "
-                        + List::documentation());
-    prm.leave_subsection();
-    List::declare_parameters(prm);
+    PluginList<Scene<2>>::declare_selection(
+      prm,
+      "Scene",
+      "Type",
+      "ellipsoid",
+      "The geometry and its supports; each has a subsection of its own "
+      "below.");
   }
 
 
@@ -24,12 +21,7 @@ namespace sulcus
   std::unique_ptr<Scene<dim>>
   Scene<dim>::create(ParameterHandler &prm)
   {
-    prm.enter_subsection("Scene");
-    const std::string name = prm.get("Type");
-    prm.leave_subsection();
-    auto scene = PluginList<Scene<dim>>::create(name, "Scene/Type");
-    scene->parse_parameters(prm);
-    return scene;
+    return PluginList<Scene<dim>>::create_selected(prm, "Scene", "Type");
   }
 
 

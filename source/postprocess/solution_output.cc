@@ -21,36 +21,19 @@ namespace sulcus
    * solution.pvd record. On when `Output/Write solution`.
    */
   template <int dim>
-  class SolutionOutput : public Postprocessor<dim>
+  class SolutionOutput : public FileOutput<dim>
   {
   public:
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      prm.enter_subsection("Output");
-      prm.declare_entry("Write solution", "true", Patterns::Bool(), "");
-      prm.leave_subsection();
+      FileOutput<dim>::declare_flag(prm, "Write solution", "");
     }
 
     void
     parse_parameters(ParameterHandler &prm) override
     {
-      schedule.parse_parameters(prm);
-      prm.enter_subsection("Output");
-      write = prm.get_bool("Write solution");
-      prm.leave_subsection();
-    }
-
-    bool
-    enabled(PostprocessAccess<dim> &) const override
-    {
-      return write;
-    }
-
-    bool
-    due(const StepInfo &info) const override
-    {
-      return schedule.due(info);
+      this->parse_flag(prm, "Write solution");
     }
 
     void
@@ -59,8 +42,6 @@ namespace sulcus
             StatisticsRow &) override;
 
   private:
-    OutputSchedule                              schedule;
-    bool                                        write = true;
     std::vector<std::pair<double, std::string>> records;
   };
 
@@ -72,12 +53,12 @@ namespace sulcus
                                const StepInfo         &info,
                                StatisticsRow &)
   {
-    TimerOutput::Scope                   scope(access.timer, "output");
-    const std::string                    counter = schedule.next_counter(info);
-    const Discretisation<dim>           &disc    = access.discretisation;
-    const MaterialPoints<dim>           &points  = access.model.points();
-    const CorticalProfile               &profile = access.model.profile();
-    const TrilinosWrappers::MPI::Vector &u       = access.ghosted_solution();
+    TimerOutput::Scope         scope(access.timer, "output");
+    const std::string          counter     = this->schedule.next_counter(info);
+    const Discretisation<dim> &disc        = access.discretisation;
+    const MaterialPoints<dim> &points      = access.model.points();
+    const CorticalProfile     &profile     = access.model.profile();
+    const TrilinosWrappers::MPI::Vector &u = access.ghosted_solution();
     // The growth at the time of the state (a failed step may have moved
     // the model on).
     GrowthLaw<dim> growth = access.model.growth();

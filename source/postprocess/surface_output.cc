@@ -16,43 +16,27 @@ namespace sulcus
    * 2D, surface-final.png drawn by gnuplot. On when `Output/Write surface`.
    */
   template <int dim>
-  class SurfaceOutput : public Postprocessor<dim>
+  class SurfaceOutput : public FileOutput<dim>
   {
   public:
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      prm.enter_subsection("Output");
-      prm.declare_entry("Write surface", "true", Patterns::Bool(), "");
-      prm.declare_entry("Write PNG",
-                        "true",
-                        Patterns::Bool(),
-                        "2D: draw the final outline to surface-final.png "
-                        "with gnuplot (skipped with a note if gnuplot is "
-                        "absent).");
-      prm.leave_subsection();
+      FileOutput<dim>::declare_flag(prm, "Write surface", "");
+      FileOutput<dim>::declare_flag(
+        prm,
+        "Write PNG",
+        "2D: draw the final outline to surface-final.png with gnuplot "
+        "(skipped with a note if gnuplot is absent).");
     }
 
     void
     parse_parameters(ParameterHandler &prm) override
     {
-      schedule.parse_parameters(prm);
+      this->parse_flag(prm, "Write surface");
       prm.enter_subsection("Output");
-      write = prm.get_bool("Write surface");
-      png   = prm.get_bool("Write PNG");
+      png = prm.get_bool("Write PNG");
       prm.leave_subsection();
-    }
-
-    bool
-    enabled(PostprocessAccess<dim> &) const override
-    {
-      return write;
-    }
-
-    bool
-    due(const StepInfo &info) const override
-    {
-      return schedule.due(info);
     }
 
     void
@@ -61,7 +45,7 @@ namespace sulcus
             StatisticsRow &) override
     {
       TimerOutput::Scope scope(access.timer, "output");
-      const std::string  counter = schedule.next_counter(info);
+      const std::string  counter = this->schedule.next_counter(info);
       const auto        &surface = access.surface();
       if (Utilities::MPI::this_mpi_process(access.discretisation.comm) != 0)
         return;
@@ -83,9 +67,7 @@ namespace sulcus
     }
 
   private:
-    OutputSchedule schedule;
-    bool           write = true;
-    bool           png   = true;
+    bool png = true;
   };
 } // namespace sulcus
 

@@ -7,19 +7,19 @@ namespace sulcus
   void
   TimeIntegrator<dim>::declare_parameters(ParameterHandler &prm)
   {
-    using List = PluginList<TimeIntegrator<2>>;
     prm.enter_subsection("Time integration");
-    prm.declare_entry("Method",
-                      "quasi-static",
-                      Patterns::Selection(List::pattern()),
-                      "How the state moves in t. " + List::documentation());
     prm.declare_entry("End time",
                       "1",
                       Patterns::Double(0.),
                       "Grow from t = 0 to this t (schedules are defined on "
                       "[0, 1]).");
     prm.leave_subsection();
-    List::declare_parameters(prm);
+    PluginList<TimeIntegrator<2>>::declare_selection(prm,
+                                                     "Time integration",
+                                                     "Method",
+                                                     "quasi-static",
+                                                     "How the state moves in "
+                                                     "t.");
   }
 
 
@@ -28,14 +28,9 @@ namespace sulcus
   std::unique_ptr<TimeIntegrator<dim>>
   TimeIntegrator<dim>::create(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time integration");
-    const std::string name = prm.get("Method");
-    prm.leave_subsection();
-    auto integrator
-      = PluginList<TimeIntegrator<dim>>::create(name,
-                                                "Time integration/Method");
-    integrator->parse_parameters(prm);
-    return integrator;
+    return PluginList<TimeIntegrator<dim>>::create_selected(prm,
+                                                            "Time integration",
+                                                            "Method");
   }
 
 

@@ -109,6 +109,45 @@ namespace sulcus
                          + ")");
     }
 
+    /**
+     * Declare the entry @p entry of subsection @p subsection that selects
+     * one of the registered implementations (default @p default_name),
+     * documented by @p what and the implementations' descriptions; then
+     * the parameters of every implementation.
+     */
+    static void
+    declare_selection(dealii::ParameterHandler &prm,
+                      const std::string        &subsection,
+                      const std::string        &entry,
+                      const std::string        &default_name,
+                      const std::string        &what)
+    {
+      prm.enter_subsection(subsection);
+      prm.declare_entry(entry,
+                        default_name,
+                        dealii::Patterns::Selection(pattern()),
+                        what + " " + documentation());
+      prm.leave_subsection();
+      declare_parameters(prm);
+    }
+
+    /**
+     * The implementation that `subsection/entry` of @p prm selects, with
+     * its parameters parsed.
+     */
+    static std::unique_ptr<Interface>
+    create_selected(dealii::ParameterHandler &prm,
+                    const std::string        &subsection,
+                    const std::string        &entry)
+    {
+      prm.enter_subsection(subsection);
+      const std::string name = prm.get(entry);
+      prm.leave_subsection();
+      auto object = create(name, subsection + "/" + entry);
+      object->parse_parameters(prm);
+      return object;
+    }
+
   private:
     /** Constructed on first use, so that registration order is safe. */
     static std::vector<Entry> &
@@ -132,7 +171,7 @@ namespace sulcus
 #define SULCUS_REGISTER_PLUGIN(Interface, Class, name, description, position) \
   namespace                                                                   \
   {                                                                           \
-    const bool SULCUS_PLUGIN_CONCAT(sulcus_registered_, __LINE__)             \
+    const bool SULCUS_PLUGIN_CONCAT(sulcus_registered_, __COUNTER__)          \
       = ::sulcus::PluginList<Interface<2>>::add(                              \
           {name,                                                              \
            description,                                                       \

@@ -85,8 +85,8 @@ namespace sulcus
    * The paper's five shape classes by SI: sulcal pits [-1, -1/2), sulcal
    * saddles [-1/2, -b), saddles [-b, b], gyral saddles (b, 1/2], gyral nodes
    * (1/2, 1], with the saddle band b (default 1/8, Koenderink's saddle
-   * class; b = 0 gives the four classes of doc/morphometry.md). Fractions of the
-   * total weight.
+   * class; b = 0 gives the four classes of doc/morphometry.md). Fractions of
+   * the total weight.
    */
   struct ShapeClassFractions
   {

@@ -39,6 +39,55 @@ namespace sulcus
     double       next     = 0.;
     unsigned int counter  = 0;
   };
+
+
+
+  /**
+   * A postprocessor that writes files at the output times of its
+   * OutputSchedule, if its flag `Output/<flag>` is set: what the surface
+   * and the solution output share.
+   */
+  template <int dim>
+  class FileOutput : public Postprocessor<dim>
+  {
+  public:
+    bool
+    enabled(PostprocessAccess<dim> &) const override
+    {
+      return write;
+    }
+
+    bool
+    due(const StepInfo &info) const override
+    {
+      return schedule.due(info);
+    }
+
+  protected:
+    /** Declare `Output/<flag>` (a Bool, default true). */
+    static void
+    declare_flag(dealii::ParameterHandler &prm,
+                 const std::string        &flag,
+                 const std::string        &documentation)
+    {
+      prm.enter_subsection("Output");
+      prm.declare_entry(flag, "true", dealii::Patterns::Bool(), documentation);
+      prm.leave_subsection();
+    }
+
+    /** Parse the schedule and `Output/<flag>`. */
+    void
+    parse_flag(dealii::ParameterHandler &prm, const std::string &flag)
+    {
+      schedule.parse_parameters(prm);
+      prm.enter_subsection("Output");
+      write = prm.get_bool(flag);
+      prm.leave_subsection();
+    }
+
+    OutputSchedule schedule;
+    bool           write = true;
+  };
 } // namespace sulcus
 
 #endif
