@@ -107,16 +107,17 @@ namespace
       // Constructing the simulator parses the dimension-dependent
       // parameters, so --validate checks those too.
       Simulator<dim> simulator(parameters, prm, output_dir, screen);
-      if (!cl.validate && root)
-      {
-        std::filesystem::create_directories(output_dir);
-        std::ofstream used(output_dir + "/parameters.prm");
-        prm.print_parameters(used, ParameterHandler::ShortPRM);
-        screen.open_file(output_dir + "/log.txt");
-      }
-      MPI_Barrier(MPI_COMM_WORLD);
       try
       {
+        simulator.rethrow_setup_error();
+        if (!cl.validate && root)
+        {
+          std::filesystem::create_directories(output_dir);
+          std::ofstream used(output_dir + "/parameters.prm");
+          prm.print_parameters(used, ParameterHandler::ShortPRM);
+          screen.open_file(output_dir + "/log.txt");
+        }
+        MPI_Barrier(MPI_COMM_WORLD);
         if (cl.validate)
           report = simulator.validate_files();
         else if (cl.mesh_only)

@@ -1,6 +1,6 @@
 #include <sulcus/base/input_error.h>
-#include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/model/manufactured_solution.h>
+#include <sulcus/physics/neo_hookean_growth.h>
 
 #include <iostream>
 #include <map>

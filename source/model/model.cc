@@ -23,6 +23,7 @@ namespace sulcus
                     TimerOutput           &timer)
       : profile_(profile)
       , timer(timer)
+      , scene(&scene)
   {
     growth_.parse_parameters(prm);
     manufactured_.parse_parameters(prm);
@@ -54,7 +55,7 @@ namespace sulcus
   {
     disc   = &discretisation;
     access = std::make_unique<ModelAccess<dim>>(ModelAccess<dim>{
-      discretisation, points_, profile_, growth_, manufactured_});
+      discretisation, points_, profile_, growth_, manufactured_, *scene});
     std::vector<std::unique_ptr<Term<dim>>> enabled;
     for (auto &term : term_list)
     {
@@ -198,12 +199,17 @@ namespace sulcus
       cell->get_dof_indices(dofs);
       add(dofs, local.matrix, local.residual);
     }
-    for (unsigned int k = 0; k < term_list.size(); ++k)
-      result.valid = term_list[k]->assemble_global(ghosted,
-                                                   tangent != nullptr,
-                                                   add,
-                                                   energies[k])
-                     && result.valid;
+    {
+      // Timed apart (inside the assembly's own section) so that the share
+      // of the contact search and pairs in a step can be read off.
+      TimerOutput::Scope global_scope(timer, "global terms (contact)");
+      for (unsigned int k = 0; k < term_list.size(); ++k)
+        result.valid = term_list[k]->assemble_global(ghosted,
+                                                     tangent != nullptr,
+                                                     add,
+                                                     energies[k])
+                       && result.valid;
+    }
     if (tangent != nullptr)
       tangent->compress(VectorOperation::add);
     residual.compress(VectorOperation::add);
@@ -306,6 +312,55 @@ namespace sulcus
       if (disc->owned_dofs.is_element(dof))
         u(dof) = value;
     u.compress(VectorOperation::insert);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::prepare_step(const TrilinosWrappers::MPI::Vector &u,
+                           const TrilinosWrappers::MPI::Vector *end)
+  {
+    TimerOutput::Scope scope(timer, "global terms (contact)");
+    for (auto &term : term_list)
+      term->prepare_step(u, end);
+  }
+
+
+
+  template <int dim>
+  bool
+  Model<dim>::state_covered(const TrilinosWrappers::MPI::Vector &u)
+  {
+    TimerOutput::Scope scope(timer, "global terms (contact)");
+    bool               covered = true;
+    for (auto &term : term_list)
+      covered = term->state_covered(u) && covered;
+    return covered;
+  }
+
+
+
+  template <int dim>
+  bool
+  Model<dim>::couplings_changed() const
+  {
+    for (const auto &term : term_list)
+      if (term->couplings_changed())
+        return true;
+    return false;
+  }
+
+
+
+  template <int dim>
+  bool
+  Model<dim>::has_term(const std::string &name) const
+  {
+    for (const auto &term : term_list)
+      if (term->name() == name)
+        return true;
+    return false;
   }
 
 

@@ -102,6 +102,51 @@ namespace sulcus
 
   template <int dim>
   void
+  Term<dim>::prepare_step(const TrilinosWrappers::MPI::Vector &,
+                          const TrilinosWrappers::MPI::Vector *)
+  {
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::state_covered(const TrilinosWrappers::MPI::Vector &)
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::pair<std::string, double>>
+  Term<dim>::statistics() const
+  {
+    return {};
+  }
+
+
+
+  template <int dim>
+  std::map<types::global_dof_index, double>
+  Term<dim>::surface_field(const std::string &) const
+  {
+    return {};
+  }
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  Term<dim>::surface_fields() const
+  {
+    return {};
+  }
+
+
+
+  template <int dim>
+  void
   Term<dim>::step_accepted(const TrilinosWrappers::MPI::Vector &,
                            const TrilinosWrappers::MPI::Vector &,
                            double)

@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/geometry/outward_face.h>
 #include <sulcus/output/deformed_surface.h>
 #include <sulcus/surface/convex_hull.h>
 #include <sulcus/surface/surface_writer.h>
@@ -16,36 +17,6 @@ namespace sulcus
   namespace
   {
     /** Twice the signed area of the triangle (a, b, c). */
-    double
-    orient(const Point<2> &a, const Point<2> &b, const Point<2> &c)
-    {
-      return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    }
-
-    bool
-    on_segment(const Point<2> &a, const Point<2> &b, const Point<2> &p)
-    {
-      return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0])
-             && std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
-    }
-
-    /** Do the closed segments [a, b] and [c, d] meet? */
-    bool
-    segments_meet(const Point<2> &a,
-                  const Point<2> &b,
-                  const Point<2> &c,
-                  const Point<2> &d)
-    {
-      const double o1 = orient(a, b, c), o2 = orient(a, b, d);
-      const double o3 = orient(c, d, a), o4 = orient(c, d, b);
-      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0))
-          && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
-        return true;
-      return (o1 == 0 && on_segment(a, b, c))
-             || (o2 == 0 && on_segment(a, b, d))
-             || (o3 == 0 && on_segment(c, d, a))
-             || (o4 == 0 && on_segment(c, d, b));
-    }
 
     /** The two triangles (as index triples) of a deal.II quad face. */
     std::array<std::array<unsigned int, 3>, 2>
@@ -69,13 +40,13 @@ namespace sulcus
       std::size_t           k = 0;
       for (std::size_t i = 0; i < p.size(); ++i)
       {
-        while (k >= 2 && orient(h[k - 2], h[k - 1], p[i]) <= 0)
+        while (k >= 2 && orientation(h[k - 2], h[k - 1], p[i]) <= 0)
           --k;
         h[k++] = p[i];
       }
       for (std::size_t i = p.size() - 1, lower = k + 1; i > 0; --i)
       {
-        while (k >= lower && orient(h[k - 2], h[k - 1], p[i - 1]) <= 0)
+        while (k >= lower && orientation(h[k - 2], h[k - 1], p[i - 1]) <= 0)
           --k;
         h[k++] = p[i - 1];
       }
@@ -101,7 +72,7 @@ namespace sulcus
                                const std::set<types::boundary_id>  &ids)
   {
     constexpr unsigned int               nv = (dim == 2 ? 2 : 4);
-    std::vector<types::global_dof_index> keys;
+    std::vector<types::global_dof_index> local_keys;
     std::vector<double>                  coords;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -109,51 +80,22 @@ namespace sulcus
           if (cell->face(f)->at_boundary()
               && ids.count(cell->face(f)->boundary_id()) > 0)
           {
-            const auto                              face = cell->face(f);
-            std::array<Point<dim>, nv>              x;
-            std::array<types::global_dof_index, nv> k;
-            for (unsigned int v = 0; v < nv; ++v)
+            const auto face = cell->face(f);
+            for (const unsigned int v : outward_face_vertices(cell, f))
             {
-              x[v] = face->vertex(v);
+              local_keys.push_back(face->vertex_dof_index(v, 0));
               for (unsigned int c = 0; c < dim; ++c)
-                x[v][c] += ghosted_u(face->vertex_dof_index(v, c));
-              k[v] = face->vertex_dof_index(v, 0);
-            }
-            // Orient outwards (reference configuration).
-            const Tensor<1, dim> out = face->center() - cell->center();
-            bool                 flip;
-            if constexpr (dim == 2)
-            {
-              const Tensor<1, 2> t = face->vertex(1) - face->vertex(0);
-              flip                 = (t[1] * out[0] - t[0] * out[1]) < 0.;
-            }
-            else
-              flip = cross_product_3d(face->vertex(1) - face->vertex(0),
-                                      face->vertex(3) - face->vertex(0))
-                       * out
-                     < 0.;
-            if (flip)
-            {
-              std::swap(x[0], x[1]);
-              std::swap(k[0], k[1]);
-              if (dim == 3)
-              {
-                std::swap(x[2], x[3]);
-                std::swap(k[2], k[3]);
-              }
-            }
-            for (unsigned int v = 0; v < nv; ++v)
-            {
-              keys.push_back(k[v]);
-              for (unsigned int c = 0; c < dim; ++c)
-                coords.push_back(x[v][c]);
+                coords.push_back(face->vertex(v)[c]
+                                 + ghosted_u(face->vertex_dof_index(v, c)));
             }
           }
 
-    const auto gathered = Utilities::MPI::gather(dof_handler.get_communicator(),
-                                                 std::make_pair(keys, coords),
-                                                 0);
+    const auto gathered
+      = Utilities::MPI::gather(dof_handler.get_communicator(),
+                               std::make_pair(local_keys, coords),
+                               0);
     points.clear();
+    keys.clear();
     faces.clear();
     std::map<types::global_dof_index, unsigned int> index;
     for (const auto &[rank_keys, rank_coords] : gathered)
@@ -170,6 +112,7 @@ namespace sulcus
             for (unsigned int c = 0; c < dim; ++c)
               p[c] = rank_coords[(i + v) * dim + c];
             points.push_back(p);
+            keys.push_back(rank_keys[i + v]);
           }
           face[v] = it->second;
         }
@@ -275,8 +218,12 @@ namespace sulcus
 
   template <int dim>
   void
-  DeformedSurface<dim>::write(const std::string &filename) const
+  DeformedSurface<dim>::write(const std::string &filename,
+                              const Fields      &fields) const
   {
+    PointData data;
+    for (const auto &[name, values] : fields)
+      data.scalars.emplace_back(name, &values);
     std::ofstream out(filename);
     out.precision(10);
     std::vector<Point<3>> points_3d;
@@ -287,7 +234,7 @@ namespace sulcus
       std::vector<unsigned int> connectivity;
       for (const auto &f : faces)
         connectivity.insert(connectivity.end(), {f[0], f[1]});
-      write_vtu(out, points_3d, connectivity, 2, 3);
+      write_vtu(out, points_3d, connectivity, 2, 3, data);
     }
     else
     {
@@ -295,7 +242,8 @@ namespace sulcus
       for (const auto &f : faces)
         for (const auto &t : split(f))
           triangles.push_back(t);
-      write_ply(out, points_3d, triangles, "sulcus deformed outer surface");
+      write_ply(
+        out, points_3d, triangles, "sulcus deformed outer surface", data);
     }
   }
 

@@ -28,7 +28,11 @@ namespace sulcus
                                                    "self_intersections",
                                                    "displacement_l2_error",
                                                    "displacement_h1_error",
-                                                   "support_reaction"};
+                                                   "support_reaction",
+                                                   "contact_pairs",
+                                                   "contact_energy",
+                                                   "max_penetration",
+                                                   "max_relative_penetration"};
     return names;
   }
 

@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <sulcus/model/discretisation.h>
+#include <sulcus/model/model.h>
 #include <sulcus/postprocess/postprocessor.h>
 
 namespace sulcus
@@ -45,8 +46,8 @@ namespace sulcus
       if (info.final)
       {
         if (!touched)
-          access.pcout << "note: no self-contact of the outer surface up to "
-                          "t = "
+          access.pcout << "note: no crossing faces of the outer surface up "
+                          "to t = "
                        << info.t << std::endl;
         return;
       }
@@ -61,10 +62,12 @@ namespace sulcus
       if (contacts > 0 && !touched)
       {
         touched = true;
-        access.pcout << "note: the outer surface touches itself first at t = "
-                     << info.t << " (" << contacts
-                     << " crossing face pairs; contact is not modelled)"
-                     << std::endl;
+        access.pcout << "note: the outer surface crosses itself first at t = "
+                     << info.t << " (" << contacts << " crossing face pairs; "
+                     << (access.model.has_term("self-contact")
+                           ? "the contact penalty did not keep it apart"
+                           : "contact is not modelled")
+                     << ")" << std::endl;
       }
     }
 

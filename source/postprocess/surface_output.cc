@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <sulcus/model/discretisation.h>
+#include <sulcus/model/model.h>
 #include <sulcus/postprocess/output_schedule.h>
 #include <sulcus/postprocess/postprocessor.h>
 #include <sulcus/postprocess/surface_measures.h>
@@ -47,14 +48,28 @@ namespace sulcus
       TimerOutput::Scope scope(access.timer, "output");
       const std::string  counter = this->schedule.next_counter(info);
       const auto        &surface = access.surface();
+      // Fields of the terms at the surface vertices (collective).
+      typename DeformedSurface<dim>::Fields fields;
+      for (const auto &term : access.model.terms())
+        for (const auto &name : term->surface_fields())
+        {
+          const auto by_key = term->surface_field(name);
+          fields.emplace_back(name, std::vector<double>(surface.points.size()));
+          for (unsigned int i = 0; i < surface.points.size(); ++i)
+          {
+            const auto value = by_key.find(surface.keys[i]);
+            if (value != by_key.end())
+              fields.back().second[i] = value->second;
+          }
+        }
       if (Utilities::MPI::this_mpi_process(access.discretisation.comm) != 0)
         return;
       const std::string stem = access.output_directory + "/surface-";
       const std::string ext  = dim == 2 ? ".vtu" : ".ply";
-      surface.write(stem + counter + ext);
+      surface.write(stem + counter + ext, fields);
       if (!info.final)
         return;
-      surface.write(stem + "final" + ext);
+      surface.write(stem + "final" + ext, fields);
       if (dim == 2 && png)
       {
         std::ostringstream title;

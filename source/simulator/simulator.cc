@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/base/input_error.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/simulator/simulator.h>
 #include <sulcus/solver/time_integrator.h>
@@ -44,8 +45,28 @@ namespace sulcus
     AssertThrow(!stages.empty()
                   && stages.front().start == StageDescription::Start::scene,
                 ExcMessage("the first stage must start from its scene"));
-    current = std::make_unique<Stage<dim>>(
-      0, stages.front(), this->parameters, prm, context);
+    // An input error of the dimension-dependent parameters is kept for
+    // rethrow_setup_error(): thrown from here it would reach the timer's
+    // destructor in flight (see there).
+    try
+    {
+      current = std::make_unique<Stage<dim>>(
+        0, stages.front(), this->parameters, prm, context);
+    }
+    catch (const InputError &)
+    {
+      setup_error = std::current_exception();
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::rethrow_setup_error() const
+  {
+    if (setup_error)
+      std::rethrow_exception(setup_error);
   }
 
 

@@ -212,9 +212,10 @@ namespace sulcus
 
   template <int dim>
   void
-  Stage<dim>::print_progress(const unsigned int step,
-                             const StepReport  &report,
-                             const double       gi) const
+  Stage<dim>::print_progress(const unsigned int   step,
+                             const StepReport    &report,
+                             const double         gi,
+                             const StatisticsRow &row) const
   {
     const double       elapsed = context.wall_time();
     std::ostringstream line;
@@ -226,6 +227,11 @@ namespace sulcus
          << "  min J " << std::setprecision(2) << report.state.min_J << "  GI "
          << gi << "  " << clock_string(elapsed) << " eta "
          << clock_string(t > 0. ? elapsed * (t_end - t) / t : 0.);
+    const auto pairs = row.find("contact_pairs");
+    const auto depth = row.find("max_relative_penetration");
+    if (pairs != row.end() && depth != row.end())
+      line << "  contacts " << std::lround(pairs->second) << " pen "
+           << std::setprecision(2) << 100. * depth->second << "%";
     context.pcout << line.str() << std::endl;
   }
 
@@ -287,7 +293,7 @@ namespace sulcus
         = postprocessors->execute(*access, info, statistics);
       if (const auto g = row.find("gyrification_index"); g != row.end())
         gi = g->second;
-      print_progress(step, report, gi);
+      print_progress(step, report, gi, row);
       if (adaptor)
         adaptor->step_accepted(t, info.last_step, state.energy);
       info.report = nullptr;

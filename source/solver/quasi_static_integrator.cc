@@ -84,11 +84,25 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  QuasiStaticIntegrator<dim>::prepare_step(
+    const TrilinosWrappers::MPI::Vector &state,
+    const TrilinosWrappers::MPI::Vector *end)
+  {
+    access->model.prepare_step(state, end);
+    if (access->model.couplings_changed())
+      newton->reinit();
+  }
+
+
+
+  template <int dim>
   Assembly
   QuasiStaticIntegrator<dim>::start(const double t0)
   {
     // No step has a length yet: the viscous term is off.
     access->model.set_time(t0, 0.);
+    prepare_step(u);
     const Assembly a = newton->assemble(u, false);
     dt               = step_prm.initial_step;
     return a;
@@ -102,6 +116,7 @@ namespace sulcus
   {
     Model<dim> &model = access->model;
     model.set_time(t, step);
+    prepare_step(old_solution);
     model.apply_boundary_values(t, u);
     Assembly a = newton->assemble(u, true);
     if (!a.valid)
@@ -118,7 +133,39 @@ namespace sulcus
         return result;
       }
     }
-    return newton->solve(u, a);
+    // A converged state that moved beyond what the configuration data
+    // (contact candidates) were made for is solved again with data that
+    // cover the way to it, from where it is if it has not gone through the
+    // surface on the way (the exact test of the new candidates), else from
+    // the start of the step.
+    NewtonResult result;
+    for (unsigned int pass = 0;; ++pass)
+    {
+      const NewtonResult r = newton->solve(u, a);
+      result.iterations += r.iterations;
+      result.linear_iterations += r.linear_iterations;
+      result.converged = r.converged;
+      result.failure   = r.failure;
+      result.state     = r.state;
+      if (!r.converged || model.state_covered(u))
+        return result;
+      if (pass == 2)
+      {
+        result.converged = false;
+        result.failure   = "the state moved beyond the contact candidates "
+                           "three times in one step";
+        return result;
+      }
+      prepare_step(old_solution, &u);
+      a = newton->assemble(u, true);
+      if (!a.valid)
+      {
+        // It went through the surface on the way: again from the start.
+        u = old_solution;
+        model.apply_boundary_values(t, u);
+        a = newton->assemble(u, true);
+      }
+    }
   }
 
 
@@ -129,17 +176,28 @@ namespace sulcus
   {
     Model<dim> &model = access->model;
     StepReport  report;
+    bool        extrapolate = newton_prm.extrapolate;
     for (unsigned int consecutive = 0;;)
     {
       dt           = std::min(dt, end - t);
       old_solution = u;
       model.set_previous_state(old_solution);
-      if (newton_prm.extrapolate && steps > 0 && dt_older > 0.)
+      const bool extrapolated = extrapolate && steps > 0 && dt_older > 0.;
+      if (extrapolated)
       {
         u.add(dt / dt_older, old_solution);
         u.add(-dt / dt_older, older_solution);
       }
       const NewtonResult r = solve_step(t + dt, dt);
+      if (!r.converged && extrapolated)
+      {
+        // After a snap or a change of contacts the last two states point
+        // the wrong way: the same step from the last state, before cutting
+        // it back.
+        u           = old_solution;
+        extrapolate = false;
+        continue;
+      }
       if (r.converged)
       {
         older_solution = old_solution;

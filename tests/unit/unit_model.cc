@@ -12,7 +12,10 @@
 //     pre-strain changes nothing, and a pre-strain equal to the growth
 //     leaves the grown body stress free;
 //  5. the stage driver: two stages, the second carrying the state of the
-//     first, give the statistics of one long stage.
+//     first, give the statistics of one long stage;
+//  6. the self-contact term with active pairs (two blocks closer than the
+//     skin, non-matching meshes): the same finite-difference consistency,
+//     and the couplings of its candidate pairs in the sparsity pattern.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -33,6 +36,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -260,6 +264,48 @@ end
     return v;
   }
 
+  /**
+   * Central differences (step @p eps) of the model of @p s at @p u along a
+   * random direction: the tangent against the residual, the residual
+   * against the potential. Returns the tangent at @p u.
+   */
+  std::unique_ptr<TrilinosWrappers::SparseMatrix>
+  check_consistency(Setup                               &s,
+                    const std::string                   &what,
+                    const TrilinosWrappers::MPI::Vector &u,
+                    const double                         eps)
+  {
+    Model<2>                         &model = *s.model;
+    TrilinosWrappers::SparsityPattern pattern;
+    model.make_sparsity_pattern(pattern);
+    auto tangent = std::make_unique<TrilinosWrappers::SparseMatrix>(pattern);
+    TrilinosWrappers::MPI::Vector residual, r_plus, r_minus;
+    for (auto *v : {&residual, &r_plus, &r_minus})
+      s.disc.reinit_owned(*v);
+    const Assembly a = model.assemble(u, residual, tangent.get());
+
+    const TrilinosWrappers::MPI::Vector v = random_vector(s.disc, 1.);
+    TrilinosWrappers::MPI::Vector       w = u;
+    w.add(eps, v);
+    const Assembly plus = model.assemble(w, r_plus, nullptr);
+    w.add(-2. * eps, v);
+    const Assembly                minus = model.assemble(w, r_minus, nullptr);
+    TrilinosWrappers::MPI::Vector Kv(r_plus);
+    tangent->vmult(Kv, v);
+    r_plus -= r_minus;
+    r_plus /= 2. * eps;
+    r_plus -= Kv;
+    const double tangent_error = r_plus.l2_norm() / Kv.l2_norm();
+    const double dPi = (plus.potential - minus.potential) / (2. * eps);
+    const double residual_error = std::abs(dPi - residual * v) / std::abs(dPi);
+    deallog << what << ": valid state: " << (a.valid ? "yes" : "NO")
+            << "; tangent = d residual, relative error < 1e-6: "
+            << (tangent_error < 1e-6 ? "yes" : "NO")
+            << "; residual = d potential, relative error < 1e-6: "
+            << (residual_error < 1e-6 ? "yes" : "NO") << std::endl;
+    return tangent;
+  }
+
   void
   check_term_registration()
   {
@@ -271,45 +317,54 @@ end
     deallog << std::endl;
 
     model.set_time(0.3, 0.01);
-    TrilinosWrappers::SparsityPattern pattern;
-    model.make_sparsity_pattern(pattern);
-    TrilinosWrappers::SparseMatrix tangent(pattern);
-    TrilinosWrappers::MPI::Vector  residual, r_plus, r_minus, u, u_old;
-    for (auto *v : {&residual, &r_plus, &r_minus})
-      s.disc.reinit_owned(*v);
-    u_old = random_vector(s.disc, 1e-3);
-    model.set_previous_state(u_old);
-    u                = random_vector(s.disc, 1e-2);
-    const Assembly a = model.assemble(u, residual, &tangent);
-
-    const TrilinosWrappers::MPI::Vector v   = random_vector(s.disc, 1.);
-    const double                        eps = 1e-6;
-    TrilinosWrappers::MPI::Vector       w   = u;
-    w.add(eps, v);
-    const Assembly plus = model.assemble(w, r_plus, nullptr);
-    w.add(-2. * eps, v);
-    const Assembly minus = model.assemble(w, r_minus, nullptr);
-
-    TrilinosWrappers::MPI::Vector Kv(r_plus);
-    tangent.vmult(Kv, v);
-    r_plus -= r_minus;
-    r_plus /= 2. * eps;
-    r_plus -= Kv;
-    const double tangent_error = r_plus.l2_norm() / Kv.l2_norm();
-    const double dPi = (plus.potential - minus.potential) / (2. * eps);
-    const double residual_error = std::abs(dPi - residual * v) / std::abs(dPi);
-    const auto  &spring
+    model.set_previous_state(random_vector(s.disc, 1e-3));
+    const auto tangent
+      = check_consistency(s, "summed model", random_vector(s.disc, 1e-2), 1e-6);
+    const auto &spring
       = dynamic_cast<const TestSpringTerm<2> &>(*model.terms().back());
-    deallog << "valid state: " << (a.valid ? "yes" : "NO")
-            << "; tangent = d residual (central differences), relative error "
-               "< 1e-6: "
-            << (tangent_error < 1e-6 ? "yes" : "NO")
-            << "; residual = d potential, relative error < 1e-6: "
-            << (residual_error < 1e-6 ? "yes" : "NO") << std::endl;
     deallog << "the spring's coupling of two distant DoFs is in the tangent: "
-            << (tangent.el(spring.ends[0], spring.ends[1]) == -spring.k ? "yes"
-                                                                        : "NO")
+            << (tangent->el(spring.ends[0], spring.ends[1]) == -spring.k ? "yes"
+                                                                         : "NO")
             << std::endl;
+  }
+
+  void
+  check_contact()
+  {
+    Setup     s(R"(
+set Dimension = 2
+subsection Scene
+  set Type = blocks
+  subsection Blocks
+    set Gap                = 0.01
+    set Upper cells across = 5
+  end
+end
+subsection Mesh refinement
+  set Global refinements = 1
+  set Cortex refinements = 0
+end
+subsection Cortex
+  set Thickness = 1000
+end
+subsection Contact
+  set Enable = true
+end
+)");
+    Model<2> &model = *s.model;
+    model.set_time(0., 0.);
+    TrilinosWrappers::MPI::Vector zero;
+    s.disc.reinit_owned(zero);
+    model.prepare_step(zero);
+    check_consistency(s,
+                      "two blocks closer than the contact skin",
+                      random_vector(s.disc, 1e-3),
+                      1e-7);
+    for (const auto &term : model.terms())
+      for (const auto &[column, value] : term->statistics())
+        if (column == "contact_pairs")
+          deallog << "contact pairs: " << value
+                  << " (the 9 + 11 facing vertices)" << std::endl;
   }
 
   /** A linear field per component of the pre-strain. */
@@ -560,4 +615,5 @@ main(int argc, char **argv)
   check_history_transfer(2);
   check_prestrain();
   check_stages();
+  check_contact();
 }

@@ -110,6 +110,28 @@ namespace sulcus
     void
     apply_boundary_values(double t, TrilinosWrappers::MPI::Vector &u);
 
+    /**
+     * A step starts from @p u (and is to cover the way to @p end, see
+     * Term::prepare_step()): the terms update what depends on the
+     * configuration (contact candidates). Afterwards couplings_changed()
+     * says whether the sparsity pattern must be rebuilt.
+     */
+    void
+    prepare_step(const TrilinosWrappers::MPI::Vector &u,
+                 const TrilinosWrappers::MPI::Vector *end = nullptr);
+
+    /** Whether every term's configuration data still covers @p u. */
+    bool
+    state_covered(const TrilinosWrappers::MPI::Vector &u);
+
+    /** Whether a term's couplings grew since the pattern was made. */
+    bool
+    couplings_changed() const;
+
+    /** Whether the term called @p name is part of the model. */
+    bool
+    has_term(const std::string &name) const;
+
     /** A step from the previous state to @p u of length @p dt was accepted. */
     void
     step_accepted(const TrilinosWrappers::MPI::Vector &u, double dt);
@@ -149,6 +171,7 @@ namespace sulcus
     GrowthLaw<dim>                          growth_;
     ManufacturedSolution<dim>               manufactured_;
     TimerOutput                            &timer;
+    const Scene<dim>                       *scene;
     const Discretisation<dim>              *disc = nullptr;
     MaterialPoints<dim>                     points_;
     std::unique_ptr<ModelAccess<dim>>       access;

@@ -12,6 +12,7 @@
 #include <sulcus/base/plugins.h>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ namespace sulcus
   class GrowthLaw;
   template <int dim>
   class ManufacturedSolution;
+  template <int dim>
+  class Scene;
   class CorticalProfile;
 
   /** What a term may read of the model it belongs to (set by the Model). */
@@ -38,6 +41,7 @@ namespace sulcus
     const CorticalProfile           &profile;
     const GrowthLaw<dim>            &growth;
     const ManufacturedSolution<dim> &manufactured;
+    const Scene<dim>                &scene;
   };
 
   /**
@@ -172,6 +176,45 @@ namespace sulcus
     /** Whether coupled_dofs() changed since it was last asked for. */
     virtual bool
     couplings_changed() const;
+
+    /**
+     * A step is about to start from the state @p u (owned DoFs): update
+     * what depends on the configuration between steps (the contact
+     * candidates). With @p end (a converged state of the step that moved
+     * beyond what the data covered, see state_covered()), the data must
+     * cover the way from @p u to @p end: the step is solved again from
+     * @p u. Collective.
+     */
+    virtual void
+    prepare_step(const TrilinosWrappers::MPI::Vector &u,
+                 const TrilinosWrappers::MPI::Vector *end = nullptr);
+
+    /**
+     * Whether what prepare_step() found still covers the state @p u (a
+     * converged step that moved too far is solved again after
+     * prepare_step(u)). Collective; the same answer on every rank.
+     */
+    virtual bool
+    state_covered(const TrilinosWrappers::MPI::Vector &u);
+
+    /**
+     * Statistics of the last assembly as (column, value), reduced over all
+     * ranks (collective): the contact pairs, energy and penetration.
+     */
+    virtual std::vector<std::pair<std::string, double>>
+    statistics() const;
+
+    /**
+     * Values of a field at the outer surface's vertices, by the vertex's
+     * first DoF, on every rank (collective): for the surface output. Empty
+     * if the term has no field of that name.
+     */
+    virtual std::map<types::global_dof_index, double>
+    surface_field(const std::string &name) const;
+
+    /** The names of the fields surface_field() knows. */
+    virtual std::vector<std::string>
+    surface_fields() const;
 
     /**
      * A step from @p u_old to @p u (both ghosted) of length @p dt was

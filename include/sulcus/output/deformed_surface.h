@@ -24,6 +24,8 @@ namespace sulcus
   struct DeformedSurface
   {
     std::vector<Point<dim>> points;
+    /** The first DoF of each point's vertex (identifies it across ranks). */
+    std::vector<types::global_dof_index> keys;
     /** Segments (2D, 2 indices) or quadrilaterals (3D, 4 indices). */
     std::vector<std::array<unsigned int, (dim == 2 ? 2 : 4)>> faces;
 
@@ -59,9 +61,15 @@ namespace sulcus
     unsigned int
     count_self_intersections() const;
 
-    /** Write as VTU polyline (2D) or PLY triangles (3D). */
+    /** Scalar fields at the points, by name, for write(). */
+    using Fields = std::vector<std::pair<std::string, std::vector<double>>>;
+
+    /**
+     * Write as VTU polyline (2D) or PLY triangles (3D), with the scalar
+     * point @p fields.
+     */
     void
-    write(const std::string &filename) const;
+    write(const std::string &filename, const Fields &fields = Fields()) const;
 
     /** 2D: draw the outline with gnuplot into a PNG; false if no gnuplot. */
     bool

@@ -7,6 +7,7 @@
 #include <sulcus/simulator/run_context.h>
 #include <sulcus/simulator/stage.h>
 
+#include <exception>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -44,6 +45,13 @@ namespace sulcus
 
     ~Simulator();
 
+    /**
+     * Rethrow the InputError that constructing the first stage met (a
+     * parameter a term or scene refuses), if any. Call it first.
+     */
+    void
+    rethrow_setup_error() const;
+
     /** Check the files the scenes read (`sulcus --validate`). */
     std::vector<std::string>
     validate_files() const;
@@ -70,6 +78,8 @@ namespace sulcus
     RunContext                    context;
     /** The stage being built or run (the first one after construction). */
     std::unique_ptr<Stage<dim>> current;
+    /** An InputError met by the constructor, for rethrow_setup_error(). */
+    std::exception_ptr setup_error;
   };
 } // namespace sulcus
 

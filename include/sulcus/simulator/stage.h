@@ -106,9 +106,10 @@ namespace sulcus
 
     /** The progress line of accepted step @p step. */
     void
-    print_progress(unsigned int      step,
-                   const StepReport &report,
-                   double            gi) const;
+    print_progress(unsigned int         step,
+                   const StepReport    &report,
+                   double               gi,
+                   const StatisticsRow &row) const;
 
     unsigned int                            index;
     StageDescription                        description;

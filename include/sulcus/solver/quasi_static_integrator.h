@@ -65,6 +65,14 @@ namespace sulcus
     NewtonResult
     solve_step(double t, double step);
 
+    /**
+     * Let the model update its configuration data (contact candidates) for
+     * @p state, and rebuild the system if its couplings grew.
+     */
+    void
+    prepare_step(const TrilinosWrappers::MPI::Vector &state,
+                 const TrilinosWrappers::MPI::Vector *end = nullptr);
+
     NewtonParameters                     newton_prm;
     LinearSolverParameters               linear_prm;
     StepParameters                       step_prm;

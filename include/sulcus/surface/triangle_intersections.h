@@ -22,6 +22,30 @@ namespace sulcus
   intersecting_triangle_pairs(
     const std::vector<dealii::Point<3>>            &points,
     const std::vector<std::array<unsigned int, 3>> &triangles);
+
+  /**
+   * Twice the signed area of the triangle a, b, c: positive when it turns
+   * counter-clockwise.
+   */
+  double
+  orientation(const dealii::Point<2> &a,
+              const dealii::Point<2> &b,
+              const dealii::Point<2> &c);
+
+  /**
+   * Do the closed segments [a, b] and [c, d] meet (touch or cross)? The
+   * orientation test of the plane, exact up to rounding of its products.
+   */
+  bool
+  segments_meet(const dealii::Point<2> &a,
+                const dealii::Point<2> &b,
+                const dealii::Point<2> &c,
+                const dealii::Point<2> &d);
+
+  /** Do the closed triangles @p t and @p s meet? (CGAL, exact predicates.) */
+  bool
+  triangles_meet(const std::array<dealii::Point<3>, 3> &t,
+                 const std::array<dealii::Point<3>, 3> &s);
 } // namespace sulcus
 
 #endif

@@ -7,6 +7,7 @@
 
 #include <sulcus/base/input_error.h>
 #include <sulcus/geometry/scenes/layer_scene.h>
+#include <sulcus/geometry/sliding_sides.h>
 
 #include <algorithm>
 #include <cmath>
@@ -127,19 +128,7 @@ namespace sulcus
                                              Functions::ZeroFunction<dim>(dim),
                                              constraints);
     if (!periodic)
-      for (unsigned int d = 0; d + 1 < dim; ++d)
-      {
-        const FEValuesExtractors::Scalar normal_component(d);
-        const ComponentMask              mask
-          = dof_handler.get_fe().component_mask(normal_component);
-        for (const unsigned int side : {0u, 1u})
-          VectorTools::interpolate_boundary_values(
-            dof_handler,
-            BoundaryId::side_first + 2 * d + side,
-            Functions::ZeroFunction<dim>(dim),
-            constraints,
-            mask);
-      }
+      constrain_sliding_sides(dof_handler, constraints);
   }
 
 
