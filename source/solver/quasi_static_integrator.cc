@@ -134,10 +134,9 @@ namespace sulcus
       }
     }
     // A converged state that moved beyond what the configuration data
-    // (contact candidates) were made for is solved again with data that
-    // cover the way to it, from where it is if it has not gone through the
-    // surface on the way (the exact test of the new candidates), else from
-    // the start of the step.
+    // (contact candidates) were made for is solved again from the start of
+    // the step, with data that cover the way to it: a state found without
+    // the contacts it met on the way may have gone through the surface.
     NewtonResult result;
     for (unsigned int pass = 0;; ++pass)
     {
@@ -157,14 +156,9 @@ namespace sulcus
         return result;
       }
       prepare_step(old_solution, &u);
+      u = old_solution;
+      model.apply_boundary_values(t, u);
       a = newton->assemble(u, true);
-      if (!a.valid)
-      {
-        // It went through the surface on the way: again from the start.
-        u = old_solution;
-        model.apply_boundary_values(t, u);
-        a = newton->assemble(u, true);
-      }
     }
   }
 

@@ -385,7 +385,7 @@ namespace sulcus
     std::string             enable    = "false";
     double                  penalty   = 10.;
     double                  skin      = 0.2;
-    double                  proximity = 0.6;
+    double                  proximity = 1.;
     bool                    use_plane = true;
     bool                    on        = false;
     const ModelAccess<dim> *access    = nullptr;
@@ -435,7 +435,7 @@ namespace sulcus
                       "local surface spacing a: surfaces closer than this "
                       "push each other apart.");
     prm.declare_entry("Proximity",
-                      "0.6",
+                      "1",
                       Patterns::Double(),
                       "Faces within this fraction of a of a vertex are its "
                       "contact candidates; the lists are refreshed when a "
@@ -592,25 +592,6 @@ namespace sulcus
     const bgi::rtree<std::pair<Box, unsigned int>, bgi::rstar<16>> tree(
       boxes.begin(), boxes.end());
 
-    // Whether face f comes within the proximity of slave s at the positions
-    // x, by the distance that the energy uses: the box query alone would
-    // list the faces around s on a flat surface, whose couplings would only
-    // fill the matrix.
-    const auto within = [&](const unsigned int             s,
-                            const unsigned int             f,
-                            const std::vector<Point<dim>> &x)
-    {
-      std::array<const Point<dim> *, dim> face;
-      for (unsigned int j = 0; j < dim; ++j)
-        face[j] = &x[surface.face(f)[j]];
-      const Feature feature = nearest_feature<dim>(x[s], face);
-      if (feature.kind == Feature::vertex
-          && is_neighbour(s, surface.face(f)[feature.i]))
-        return false;
-      const auto coordinates = pair_coordinates<dim>(x[s], face);
-      return std::abs(feature_distance<dim>(coordinates.data(), feature))
-             < proximity * surface.spacing(s);
-    };
     for (unsigned int i = 0; i < slaves.size(); ++i)
     {
       const unsigned int s = slaves[i];
@@ -621,8 +602,7 @@ namespace sulcus
            = tree.qbegin(bgi::intersects(Box(to_boost(lo), to_boost(hi))));
            it != tree.qend();
            ++it)
-        if (std::find(own.begin(), own.end(), it->second) == own.end()
-            && (within(s, it->second, from) || within(s, it->second, to)))
+        if (std::find(own.begin(), own.end(), it->second) == own.end())
           candidates[i].push_back(it->second);
       std::sort(candidates[i].begin(), candidates[i].end());
       for (const unsigned int f : candidates[i])
