@@ -340,24 +340,6 @@ namespace sulcus
 
 
 
-  template <int dim>
-  std::size_t
-  ContactSurface<dim>::memory_consumption() const
-  {
-    std::size_t bytes
-      = (x.size() + X.size()) * sizeof(Point<dim>)
-        + dofs_of.size() * sizeof(dofs_of[0]) + faces.size() * sizeof(Face)
-        + (spacing_of.size() + measure_of.size()) * sizeof(double)
-        + owned.size() + owned_vertices.size() * sizeof(unsigned);
-    for (const auto &f : faces_of)
-      bytes += sizeof(f) + f.size() * sizeof(unsigned int);
-    for (const auto &[d, line] : constraint_lines)
-      bytes += 64 + line.size() * sizeof(line[0]);
-    return bytes;
-  }
-
-
-
   template class ContactSurface<2>;
   template class ContactSurface<3>;
 } // namespace sulcus

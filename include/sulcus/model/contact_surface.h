@@ -32,8 +32,8 @@ namespace sulcus
    * Every rank holds the whole surface (replicated, not a ghost layer):
    * a rank's slave vertices (those whose first DoF it owns) may touch any
    * face, and the surface is small against the volume (for N cells, about
-   * N^(2/3)). The cost of a replicated surface (memory and the all-gather
-   * of update()) is measured in doc/benchmarks.md.
+   * N^(2/3)); its cost at 10^6 faces is not measured yet
+   * (doc/benchmarks.md, "Self-contact cost").
    *
    * The constraints of the surface DoFs (hanging nodes of an adaptive mesh,
    * the supports) are replicated as well, so that a rank can condense a
@@ -117,10 +117,6 @@ namespace sulcus
     /** The unconstrained DoFs that @p dofs stand for (for the sparsity). */
     std::vector<types::global_dof_index>
     condensed_dofs(const std::vector<types::global_dof_index> &dofs) const;
-
-    /** Bytes held (the replicated surface and its constraints). */
-    std::size_t
-    memory_consumption() const;
 
   private:
     std::vector<Point<dim>>                               x;
