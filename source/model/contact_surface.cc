@@ -149,6 +149,29 @@ namespace sulcus
           }
       }
     }
+    // A hanging vertex sits on the edge of a coarser face between its two
+    // parents: that face touches it.
+    std::map<types::global_dof_index, unsigned int> vertex_of;
+    for (unsigned int v = 0; v < n; ++v)
+      vertex_of[dofs_of[v][0]] = v;
+    touching_of = faces_of;
+    for (unsigned int v = 0; v < n; ++v)
+    {
+      const auto line = constraint_lines.find(dofs_of[v][0]);
+      if (line == constraint_lines.end() || line->second.size() != 2
+          || std::abs(line->second[0].second - 0.5) > 1e-12
+          || std::abs(line->second[1].second - 0.5) > 1e-12)
+        continue;
+      const auto p = vertex_of.find(line->second[0].first),
+                 q = vertex_of.find(line->second[1].first);
+      if (p == vertex_of.end() || q == vertex_of.end())
+        continue;
+      for (const unsigned int f : faces_of[p->second])
+        if (std::find(faces[f].begin(), faces[f].end(), q->second)
+            != faces[f].end())
+          touching_of[v].push_back(f);
+      std::sort(touching_of[v].begin(), touching_of[v].end());
+    }
     owned.assign(n, 0);
     owned_vertices.clear();
     for (unsigned int v = 0; v < n; ++v)
@@ -182,6 +205,31 @@ namespace sulcus
         for (unsigned int c = 0; c < dim; ++c)
           x[v][c] = X[v][c] + part[i + 1 + c];
       }
+  }
+
+
+
+  template <int dim>
+  const std::vector<unsigned int> &
+  ContactSurface<dim>::faces_touching(const unsigned int v) const
+  {
+    return touching_of[v];
+  }
+
+
+
+  template <int dim>
+  bool
+  ContactSurface<dim>::touch(const unsigned int f, const unsigned int g) const
+  {
+    const auto on = [this](const unsigned int a, const unsigned int b)
+    {
+      for (const unsigned int v : faces[a])
+        if (std::binary_search(touching_of[v].begin(), touching_of[v].end(), b))
+          return true;
+      return false;
+    };
+    return on(f, g) || on(g, f);
   }
 
 

@@ -74,6 +74,19 @@ namespace sulcus
     const std::vector<unsigned int> &
     faces_at(unsigned int v) const;
 
+    /**
+     * Faces that vertex @p v lies on in the reference configuration: those
+     * that contain it and, for a hanging vertex of an adaptive mesh, the
+     * coarser face on whose edge it sits (it stays there: its position is
+     * the mean of that edge's ends). Sorted.
+     */
+    const std::vector<unsigned int> &
+    faces_touching(unsigned int v) const;
+
+    /** Whether faces @p f and @p g share a point (reference). */
+    bool
+    touch(unsigned int f, unsigned int g) const;
+
     /** Current and reference position of vertex @p v. */
     const Point<dim> &
     position(unsigned int v) const;
@@ -127,6 +140,7 @@ namespace sulcus
     std::vector<double>                                   measure_of;
     std::vector<Face>                                     faces;
     std::vector<std::vector<unsigned int>>                faces_of;
+    std::vector<std::vector<unsigned int>>                touching_of;
     /** Constraint lines of surface DoFs: parents and weights. */
     std::map<types::global_dof_index,
              std::vector<std::pair<types::global_dof_index, double>>>

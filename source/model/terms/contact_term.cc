@@ -206,15 +206,15 @@ namespace sulcus
    * the nearest part of f: the signed distance n_f · (x_s − x_f) from the
    * plane of f (n_f the outward normal) where its projection falls inside
    * f, else the distance to the nearest edge or vertex of f (continuous
-   * with its derivative across those borders; not to a vertex that is a
-   * neighbour of s, which the surface's own material holds). The energy
+   * with its derivative across those borders). The energy
    *
-   *   E = ½ k A_s ⟨δ_s − φ⟩²,   k = κ K / a_s,   δ_s = skin · a_s,
+   *   E = Σ w ½ k A_s ⟨δ_s − φ⟩²,   k = κ K / a_s,   δ_s = skin · a_s,
    *
-   * acts for the nearest face of each sheet of faces with −δ_s < φ < δ_s
-   * (see pushes()): the walls of a sulcus repel each other before they
-   * touch, as in the explicit
-   * codes of the paper's simulations. a_s is the vertex's surface
+   * sums over the faces near s and the edges and vertices they share,
+   * with the weights w = ±1 of inclusion–exclusion (see pushes()), so
+   * that it is C¹ and counts a wall once: the walls of a sulcus repel
+   * each other before they touch, as in the explicit codes of the paper's
+   * simulations. a_s is the vertex's surface
    * spacing, A_s its share of the surface measure, K the bulk modulus of
    * the cortex, κ the penalty factor. Its residual and consistent tangent
    * are the first and second derivatives of E in the unknowns of the pair
@@ -318,24 +318,31 @@ namespace sulcus
              const AddLocal &add,
              double         &energy);
 
-    /** A face a slave pushes against, with its nearest feature and φ. */
+    /** A cell a slave pushes against: a feature of a face, φ, weight. */
     struct Push
     {
       unsigned int face;
       Feature      feature;
       double       gap;
+      double       weight;
     };
 
     /**
-     * The faces slave @p i (index into slaves) pushes against in the
-     * current configuration: of its candidates with −δ < φ < δ, grouped
-     * into sheets (faces that share a vertex and whose normals are less
-     * than 90° apart), the nearest face of each sheet. One sheet, one
-     * push: the energy is the distance to the sheet, continuous with its
-     * gradient where the nearest face of the sheet changes. Two sheets
-     * (the walls of a crease, the slave in the corner between them) push
-     * both: with only the nearer one, the slave would be pushed into the
-     * other and back at every Newton step.
+     * The terms of slave @p i (index into slaves) in the current
+     * configuration: the distance φ of s from every cell of the complex of
+     * its candidate faces and the faces at s, weighted as in the nerve of
+     * that complex: +1 for each face, −1 for each cell shared by two faces
+     * (a vertex in 2D, an edge in 3D), 1 − (faces) + (shared edges) for a
+     * vertex in 3D; cells at s are left out (their distance is zero). The
+     * energy Σ w ½ k A ⟨δ − φ⟩² is then the skin-weighted Euler
+     * characteristic of the part of the surface within δ of s: one push
+     * against a wall however it is cut into faces (the terms of the faces
+     * and of their shared vertex cancel where a vertex is nearest), the
+     * sum of both in a crease corner or between two walls, and nothing
+     * from the faces at a neighbour of s where that neighbour is nearest
+     * (the surface's own compression is not resisted). Every term is C¹
+     * in the positions and none is chosen over another, so the energy is
+     * C¹ where the nearest part of the surface changes.
      */
     std::vector<Push>
     pushes(unsigned int i) const;
@@ -343,10 +350,6 @@ namespace sulcus
     /** The outward unit normal of face @p f (current configuration). */
     Tensor<1, dim>
     normal(unsigned int f) const;
-
-    /** Whether @p w shares a face with @p s. */
-    bool
-    is_neighbour(unsigned int s, unsigned int w) const;
 
     /** The face positions of face @p f. */
     std::array<const Point<dim> *, dim>
@@ -382,7 +385,7 @@ namespace sulcus
     std::vector<types::global_dof_index>
     pair_dofs(unsigned int s, unsigned int f) const;
 
-    std::string             enable    = "false";
+    std::string             enable    = "auto";
     double                  penalty   = 10.;
     double                  skin      = 0.2;
     double                  proximity = 1.;
@@ -413,14 +416,13 @@ namespace sulcus
   {
     prm.enter_subsection("Contact");
     prm.declare_entry("Enable",
-                      "false",
+                      "auto",
                       Patterns::Selection("auto|true|false"),
                       "Self-contact of the outer surface (and contact with "
                       "the symmetry plane of a half brain). auto: on for "
                       "every scene whose surface can fold onto itself (all "
-                      "but the box of the manufactured solutions). Off by "
-                      "default for now: the default disk grows with it to "
-                      "t = 0.47 only (doc/verification.md, \"Self-contact\").");
+                      "but the box of the manufactured solutions) with Q1 "
+                      "elements, off otherwise.");
     prm.declare_entry("Penalty factor",
                       "10",
                       Patterns::Double(),
@@ -480,7 +482,8 @@ namespace sulcus
   {
     access = &a;
     on     = enable == "true"
-         || (enable == "auto" && !a.scene.constrains_whole_boundary());
+         || (enable == "auto" && !a.scene.constrains_whole_boundary()
+             && a.discretisation.degree == 1);
     if (on && a.discretisation.degree != 1)
       throw InputError("Contact/Enable",
                        "contact works on the mesh vertices of the surface: "
@@ -597,7 +600,7 @@ namespace sulcus
       const unsigned int s = slaves[i];
       const auto [lo, hi]  = box_of(s, proximity * surface.spacing(s));
       candidates[i].clear();
-      const auto &own = surface.faces_at(s);
+      const auto &own = surface.faces_touching(s);
       for (auto it
            = tree.qbegin(bgi::intersects(Box(to_boost(lo), to_boost(hi))));
            it != tree.qend();
@@ -661,59 +664,120 @@ namespace sulcus
   ContactTerm<dim>::pushes(const unsigned int i) const
   {
     const unsigned int s         = slaves[i];
+    const Point<dim>  &x_s       = surface.position(s);
     const double       delta     = skin * surface.spacing(s);
     const double       tolerance = 1e-9 * delta;
-    std::vector<Push>  near;
-    for (const unsigned int f : candidates[i])
+    const auto        &own       = surface.faces_touching(s);
+    // The faces of the complex: the candidates and the faces at s.
+    const auto present = [&](const unsigned int f)
     {
-      const auto    face    = face_points(f);
-      const Feature feature = nearest_feature<dim>(surface.position(s), face);
-      // A neighbour of s on the surface meets it through the surface's own
-      // material, whose compression contact must not resist; an edge or a
-      // vertex met exactly has no direction to push along.
-      if (feature.kind == Feature::vertex
-          && is_neighbour(s, surface.face(f)[feature.i]))
-        continue;
-      const auto   x   = pair_coordinates<dim>(surface.position(s), face);
+      return std::binary_search(candidates[i].begin(), candidates[i].end(), f)
+             || std::find(own.begin(), own.end(), f) != own.end();
+    };
+    std::vector<Push> result;
+    // An edge or a vertex met exactly has no direction to push along.
+    const auto add
+      = [&](const unsigned int f, const Feature &feature, const double weight)
+    {
+      const auto   x   = pair_coordinates<dim>(x_s, face_points(f));
       const double phi = feature_distance<dim>(x.data(), feature);
       if (phi > -delta && phi < delta
           && (feature.kind == Feature::interior || phi > tolerance))
-        near.push_back({f, feature, phi});
-    }
-    // Sheets by union-find over the faces within the skin.
-    std::vector<unsigned int> root(near.size());
-    for (unsigned int a = 0; a < near.size(); ++a)
-      root[a] = a;
-    const auto find = [&root](unsigned int a)
-    {
-      while (root[a] != a)
-        a = root[a] = root[root[a]];
-      return a;
+        result.push_back({f, feature, phi, weight});
     };
-    for (unsigned int a = 0; a < near.size(); ++a)
-      for (unsigned int b = a + 1; b < near.size(); ++b)
-      {
-        const auto &fa = surface.face(near[a].face),
-                   &fb = surface.face(near[b].face);
-        bool shared    = false;
-        for (const unsigned int v : fa)
-          shared = shared || std::find(fb.begin(), fb.end(), v) != fb.end();
-        if (shared && normal(near[a].face) * normal(near[b].face) > 0.)
-          root[find(a)] = find(b);
-      }
-    std::map<unsigned int, Push> nearest;
-    for (unsigned int a = 0; a < near.size(); ++a)
+    const auto index_in = [this](const unsigned int f, const unsigned int v)
     {
-      const auto [it, inserted] = nearest.emplace(find(a), near[a]);
-      if (!inserted
-          && (near[a].gap < it->second.gap - tolerance
-              || (std::abs(near[a].gap - it->second.gap) <= tolerance
-                  && near[a].face < it->second.face)))
-        it->second = near[a];
+      const auto &face = surface.face(f);
+      return static_cast<unsigned int>(std::find(face.begin(), face.end(), v)
+                                       - face.begin());
+    };
+
+    const auto is_candidate = [&](const unsigned int f) {
+      return std::binary_search(candidates[i].begin(), candidates[i].end(), f);
+    };
+    // The faces of the complex through the segment a–b (both ends on it;
+    // a face touching a hanging vertex counts).
+    const auto faces_at_edge = [&](const unsigned int a, const unsigned int b)
+    {
+      const auto               &at_b = surface.faces_touching(b);
+      std::vector<unsigned int> at;
+      for (const unsigned int f : surface.faces_touching(a))
+        if (present(f) && std::binary_search(at_b.begin(), at_b.end(), f))
+          at.push_back(f);
+      return at;
+    };
+    // A candidate among @p faces that has @p a and @p b as vertices (one
+    // exists: the cell is a candidate's), so its term is that face's
+    // feature.
+    const auto face_with = [&](const std::vector<unsigned int> &faces,
+                               const unsigned int               a,
+                               const unsigned int               b)
+    {
+      for (const unsigned int g : faces)
+        if (is_candidate(g) && index_in(g, a) < dim && index_in(g, b) < dim)
+          return g;
+      Assert(false, ExcInternalError());
+      return faces[0];
+    };
+
+    std::set<unsigned int>                          vertices;
+    std::set<std::pair<unsigned int, unsigned int>> edges;
+    for (const unsigned int f : candidates[i])
+    {
+      add(f, nearest_feature<dim>(x_s, face_points(f)), 1.);
+      const auto &face = surface.face(f);
+      for (unsigned int k = 0; k < dim; ++k)
+      {
+        vertices.insert(face[k]);
+        if constexpr (dim == 3)
+          edges.emplace(std::min(face[k], face[(k + 1) % 3]),
+                        std::max(face[k], face[(k + 1) % 3]));
+      }
     }
-    std::vector<Push> result;
-    for (const auto &[r, push] : nearest)
-      result.push_back(push);
+    // Cells shared by two faces of the complex, with their weights in the
+    // nerve; a cell containing s is at distance zero, its term a constant.
+    for (const auto &[a, b] : edges)
+      if (a != s && b != s)
+      {
+        const auto at = faces_at_edge(a, b);
+        if (at.size() == 2)
+        {
+          // The nearest part of the segment: its inside or an end.
+          const unsigned int f = face_with(at, a, b);
+          const double       l
+            = projection(x_s, surface.position(a), surface.position(b));
+          const unsigned int nearest = l <= 0. ? a : b;
+          add(f,
+              l > 0. && l < 1.
+                ? Feature{Feature::edge, index_in(f, a), index_in(f, b)}
+                : Feature{Feature::vertex, index_in(f, nearest), 0},
+              -1.);
+        }
+      }
+    for (const unsigned int v : vertices)
+      if (v != s)
+      {
+        std::vector<unsigned int> at;
+        for (const unsigned int g : surface.faces_touching(v))
+          if (present(g))
+            at.push_back(g);
+        // 1 − (faces at v) + (edges at v shared by two of them).
+        double weight = 1. - at.size();
+        if constexpr (dim == 3)
+        {
+          std::set<unsigned int> ends;
+          for (const unsigned int g : at)
+            for (const unsigned int w : surface.face(g))
+              if (w != v && faces_at_edge(v, w).size() == 2)
+                ends.insert(w);
+          weight += ends.size();
+        }
+        if (weight != 0.)
+        {
+          const unsigned int f = face_with(at, v, v);
+          add(f, {Feature::vertex, index_in(f, v), 0}, weight);
+        }
+      }
     return result;
   }
 
@@ -733,32 +797,17 @@ namespace sulcus
 
   template <int dim>
   bool
-  ContactTerm<dim>::is_neighbour(const unsigned int s,
-                                 const unsigned int w) const
-  {
-    for (const unsigned int f : surface.faces_at(s))
-      for (const unsigned int v : surface.face(f))
-        if (v == w)
-          return true;
-    return false;
-  }
-
-
-
-  template <int dim>
-  bool
   ContactTerm<dim>::faces_meet(const unsigned int s, const unsigned int f) const
   {
     const auto &other = surface.face(f);
     for (const unsigned int g : surface.faces_at(s))
     {
-      const auto &own      = surface.face(g);
-      bool        adjacent = false;
-      for (const unsigned int v : own)
-        adjacent
-          = adjacent || std::find(other.begin(), other.end(), v) != other.end();
-      if (adjacent)
+      // Faces that touch in the reference (a vertex, an edge or a hanging
+      // vertex in common) stay in touch; they cross only by inverting a
+      // cell, which det F > 0 refuses.
+      if (surface.touch(g, f))
         continue;
+      const auto &own = surface.face(g);
       if constexpr (dim == 2)
       {
         if (segments_meet(surface.position(own[0]),
@@ -789,7 +838,33 @@ namespace sulcus
   ContactTerm<dim>::state_covered(const TrilinosWrappers::MPI::Vector &u)
   {
     surface.update(u);
-    return largest_move() <= 0.5 * (proximity - skin);
+    if (largest_move() <= 0.5 * (proximity - skin))
+      return true;
+    if (listed_at.size() != surface.n_vertices())
+      return false;
+    // Found again, swept from where the lists were made: the state stands
+    // if the new candidates add no term and meet no face, on every rank.
+    std::vector<std::vector<Push>> before(slaves.size());
+    for (unsigned int i = 0; i < slaves.size(); ++i)
+      before[i] = pushes(i);
+    const std::vector<std::vector<unsigned int>> old = candidates;
+    make_lists(listed_at, positions());
+    bool same = true;
+    for (unsigned int i = 0; i < slaves.size() && same; ++i)
+    {
+      const std::vector<Push> after = pushes(i);
+      same                          = after.size() == before[i].size();
+      for (unsigned int k = 0; k < after.size() && same; ++k)
+        same = after[k].face == before[i][k].face
+               && after[k].feature.kind == before[i][k].feature.kind
+               && after[k].feature.i == before[i][k].feature.i
+               && after[k].feature.j == before[i][k].feature.j
+               && after[k].weight == before[i][k].weight;
+      for (const unsigned int f : candidates[i])
+        if (same && !std::binary_search(old[i].begin(), old[i].end(), f))
+          same = !faces_meet(slaves[i], f);
+    }
+    return Utilities::MPI::min(same ? 1 : 0, access->discretisation.comm) == 1;
   }
 
 
@@ -918,8 +993,10 @@ namespace sulcus
         crossed = crossed || faces_meet(s, f);
       for (const Push &push : pushes(i))
       {
-        add_pair(s, push.face, push.feature, k, with_matrix, add, sum);
-        penetration[i] = std::max(penetration[i], delta - push.gap);
+        add_pair(
+          s, push.face, push.feature, push.weight * k, with_matrix, add, sum);
+        if (push.weight > 0.)
+          penetration[i] = std::max(penetration[i], delta - push.gap);
       }
       if (plane
           && std::abs(surface.reference(s)[plane->axis] - plane->position)
