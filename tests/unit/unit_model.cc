@@ -220,6 +220,7 @@ end
   }
 
   /** The disk of @p text on one discretisation, with its model. */
+  template <int dim>
   struct Setup
   {
     explicit Setup(const std::string &text)
@@ -231,9 +232,9 @@ end
     {
       read(prm, text);
       parameters.parse_parameters(prm);
-      scene = Scene<2>::create(prm);
+      scene = Scene<dim>::create(prm);
       model
-        = std::make_unique<Model<2>>(prm, parameters.profile, *scene, timer);
+        = std::make_unique<Model<dim>>(prm, parameters.profile, *scene, timer);
       scene->create_coarse_mesh(disc.triangulation);
       parameters.initial_refinement.apply(disc.triangulation, *scene, 0.1);
       disc.update_distance(*scene);
@@ -242,18 +243,19 @@ end
       model->reinit();
     }
 
-    ParameterHandler          prm;
-    ProblemParameters         parameters;
-    std::ostringstream        screen;
-    TimerOutput               timer;
-    Discretisation<2>         disc;
-    std::unique_ptr<Scene<2>> scene;
-    std::unique_ptr<Model<2>> model;
+    ParameterHandler            prm;
+    ProblemParameters           parameters;
+    std::ostringstream          screen;
+    TimerOutput                 timer;
+    Discretisation<dim>         disc;
+    std::unique_ptr<Scene<dim>> scene;
+    std::unique_ptr<Model<dim>> model;
   };
 
   /** A random vector of amplitude @p a, zero at the constrained DoFs. */
+  template <int dim>
   TrilinosWrappers::MPI::Vector
-  random_vector(const Discretisation<2> &disc, const double a)
+  random_vector(const Discretisation<dim> &disc, const double a)
   {
     TrilinosWrappers::MPI::Vector v;
     disc.reinit_owned(v);
@@ -269,13 +271,14 @@ end
    * random direction: the tangent against the residual, the residual
    * against the potential. Returns the tangent at @p u.
    */
+  template <int dim>
   std::unique_ptr<TrilinosWrappers::SparseMatrix>
-  check_consistency(Setup                               &s,
+  check_consistency(Setup<dim>                          &s,
                     const std::string                   &what,
                     const TrilinosWrappers::MPI::Vector &u,
                     const double                         eps)
   {
-    Model<2>                         &model = *s.model;
+    Model<dim>                       &model = *s.model;
     TrilinosWrappers::SparsityPattern pattern;
     model.make_sparsity_pattern(pattern);
     auto tangent = std::make_unique<TrilinosWrappers::SparseMatrix>(pattern);
@@ -309,7 +312,7 @@ end
   void
   check_term_registration()
   {
-    Setup     s(disk);
+    Setup<2>  s(disk);
     Model<2> &model = *s.model;
     deallog << "terms:";
     for (const auto &t : model.terms())
@@ -328,11 +331,16 @@ end
             << std::endl;
   }
 
+  /**
+   * Two blocks closer than the skin, with different cells across (so that
+   * slaves face the interiors, edges and vertices of the other block's
+   * faces): the contact energy, residual and tangent are consistent.
+   */
+  template <int dim>
   void
   check_contact()
   {
-    Setup     s(R"(
-set Dimension = 2
+    Setup<dim>  s("set Dimension = " + std::to_string(dim) + R"(
 subsection Scene
   set Type = blocks
   subsection Blocks
@@ -341,7 +349,8 @@ subsection Scene
   end
 end
 subsection Mesh refinement
-  set Global refinements = 1
+  set Global refinements = )"
+                 + std::to_string(dim == 2 ? 1 : 0) + R"(
   set Cortex refinements = 0
 end
 subsection Cortex
@@ -351,20 +360,21 @@ subsection Contact
   set Enable = true
 end
 )");
-    Model<2> &model = *s.model;
+    Model<dim> &model = *s.model;
     model.set_time(0., 0.);
     TrilinosWrappers::MPI::Vector zero;
     s.disc.reinit_owned(zero);
     model.prepare_step(zero);
     check_consistency(s,
-                      "two blocks closer than the contact skin",
+                      std::to_string(dim)
+                        + "D: two blocks closer than the contact skin",
                       random_vector(s.disc, 1e-3),
                       1e-7);
+    // Every facing vertex is in contact: 9 + 11 in 2D, 25 + 36 in 3D.
     for (const auto &term : model.terms())
       for (const auto &[column, value] : term->statistics())
         if (column == "contact_pairs")
-          deallog << "contact pairs: " << value
-                  << " (the 9 + 11 facing vertices)" << std::endl;
+          deallog << "contact pairs: " << value << std::endl;
   }
 
   /** A linear field per component of the pre-strain. */
@@ -385,7 +395,7 @@ end
     // A flat mesh: SolutionTransfer carries fields in the cells' reference
     // coordinates, so on curved manifolds new vertices move off what the
     // parents' mapping represents.
-    Setup             s(disk);
+    Setup<2>          s(disk);
     Discretisation<2> disc(MPI_COMM_WORLD, degree);
     GridGenerator::hyper_cube(disc.triangulation, -1., 1.);
     disc.triangulation.refine_global(2);
@@ -464,7 +474,7 @@ end
   void
   check_prestrain()
   {
-    Setup     s(disk);
+    Setup<2>  s(disk);
     Model<2> &model = *s.model;
     model.set_time(0.5, 0.);
     TrilinosWrappers::MPI::Vector u, residual;
@@ -615,5 +625,6 @@ main(int argc, char **argv)
   check_history_transfer(2);
   check_prestrain();
   check_stages();
-  check_contact();
+  check_contact<2>();
+  check_contact<3>();
 }

@@ -98,7 +98,8 @@ namespace sulcus
    * sparsity pattern beyond those of the cells. The Assembler sums the
    * registered terms that are enabled() (step-44's per-cell kernel with a
    * separate copy to the global system, ASPECT's assembler lists); each
-   * term is one file in model/terms/ registered with SULCUS_REGISTER_TERM.
+   * term is a file in model/terms/ (with a private header beside it if it
+   * needs more than one) registered with SULCUS_REGISTER_TERM.
    *
    * A term works either per cell (assemble_cell(), the usual case) or on
    * its own set of DoFs (assemble_global(), with add_couplings()); the

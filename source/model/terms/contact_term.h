@@ -1,0 +1,228 @@
+#ifndef sulcus_model_terms_contact_term_h
+#define sulcus_model_terms_contact_term_h
+
+#include <sulcus/geometry/scene.h>
+#include <sulcus/model/contact_surface.h>
+#include <sulcus/model/term.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "contact_geometry.h"
+
+namespace sulcus
+{
+  /**
+   * Self-contact of the outer surface, and contact with the symmetry plane
+   * of a half brain, by a penalty on the gap (doc/theory.md, "Contact").
+   * Every outer vertex s is a slave. Against a face f of the surface that
+   * does not contain s, φ is its distance to
+   * the nearest part of f: the signed distance n_f · (x_s − x_f) from the
+   * plane of f (n_f the outward normal) where its projection falls inside
+   * f, else the distance to the nearest edge or vertex of f (continuous
+   * with its derivative across those borders). The energy
+   *
+   *   E = Σ w ½ k A_s ⟨δ_s − φ⟩²,   k = κ K / a_s,   δ_s = skin · a_s,
+   *
+   * sums over the faces near s and the edges and vertices they share,
+   * with the weights w = ±1 of inclusion–exclusion (see pushes()), so
+   * that it is C¹ and counts a wall once: the walls of a sulcus repel
+   * each other before they touch, as in the explicit codes of the paper's
+   * simulations. a_s is the vertex's surface
+   * spacing, A_s its share of the surface measure, K the bulk modulus of
+   * the cortex, κ the penalty factor. Its residual and consistent tangent
+   * are the first and second derivatives of E in the unknowns of the pair
+   * (Sacado), so Newton keeps converging quadratically. A trial state in
+   * which a face at a slave meets one of its candidates (an exact test) is
+   * refused, as det F <= 0 is, so the line search never accepts a crossing.
+   *
+   * Candidate faces come from an R-tree of the faces' bounding boxes
+   * within the proximity distance (a multiple of a_s); they are refreshed
+   * when a vertex has moved more than half the margin between the
+   * proximity and the skin since they were found, and they define the
+   * couplings of the sparsity pattern.
+   */
+  template <int dim>
+  class ContactTerm : public Term<dim>
+  {
+  public:
+    using Feature = internal::contact::Feature;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+
+    std::string
+    name() const override
+    {
+      return "self-contact";
+    }
+
+    void
+    parse_parameters(ParameterHandler &prm) override;
+
+    void
+    initialize(const ModelAccess<dim> &a) override;
+
+    bool
+    enabled() const override
+    {
+      return on;
+    }
+
+    void
+    reinit() override;
+
+    void
+    prepare_step(const TrilinosWrappers::MPI::Vector &u,
+                 const TrilinosWrappers::MPI::Vector *end) override;
+
+    bool
+    state_covered(const TrilinosWrappers::MPI::Vector &u) override;
+
+    bool
+    assemble_global(const TrilinosWrappers::MPI::Vector &u,
+                    bool                                 with_matrix,
+                    const AddLocal                      &add,
+                    double                              &energy) override;
+
+    std::vector<std::vector<types::global_dof_index>>
+    coupled_dofs() const override;
+
+    bool
+    couplings_changed() const override;
+
+    std::vector<std::pair<std::string, double>>
+    statistics() const override;
+
+    std::map<types::global_dof_index, double>
+    surface_field(const std::string &field) const override;
+
+    std::vector<std::string>
+    surface_fields() const override
+    {
+      return {"penetration"};
+    }
+
+  private:
+    /** The largest move of a vertex since the lists were made, over a_v. */
+    double
+    largest_move() const;
+
+    /**
+     * Candidates of each slave: the faces whose boxes around their
+     * positions @p from and @p to come within the proximity of the box
+     * around the slave's positions (a swept search when they differ).
+     */
+    void
+    make_lists(const std::vector<Point<dim>> &from,
+               const std::vector<Point<dim>> &to);
+
+    /** The current positions of the surface's vertices. */
+    std::vector<Point<dim>>
+    positions() const;
+
+    /**
+     * The pair of slave @p s with the feature @p feature of face @p f,
+     * added to the system.
+     */
+    void
+    add_pair(unsigned int    s,
+             unsigned int    f,
+             const Feature  &feature,
+             double          k,
+             bool            with_matrix,
+             const AddLocal &add,
+             double         &energy);
+
+    /** A cell a slave pushes against: a feature of a face, φ, weight. */
+    struct Push
+    {
+      unsigned int face;
+      Feature      feature;
+      double       gap;
+      double       weight;
+    };
+
+    /**
+     * The terms of slave @p i (index into slaves) in the current
+     * configuration: the distance φ of s from every cell of the complex of
+     * its candidate faces and the faces at s, weighted as in the nerve of
+     * that complex: +1 for each face, −1 for each cell shared by two faces
+     * (a vertex in 2D, an edge in 3D), 1 − (faces) + (shared edges) for a
+     * vertex in 3D; cells at s are left out (their distance is zero). The
+     * energy Σ w ½ k A ⟨δ − φ⟩² is then the skin-weighted Euler
+     * characteristic of the part of the surface within δ of s: one push
+     * against a wall however it is cut into faces (the terms of the faces
+     * and of their shared vertex cancel where a vertex is nearest), the
+     * sum of both in a crease corner or between two walls, and nothing
+     * from the faces at a neighbour of s where that neighbour is nearest
+     * (the surface's own compression is not resisted). Every term is C¹
+     * in the positions and none is chosen over another, so the energy is
+     * C¹ where the nearest part of the surface changes.
+     */
+    std::vector<Push>
+    pushes(unsigned int i) const;
+
+
+    /** The face positions of face @p f. */
+    std::array<const Point<dim> *, dim>
+    face_points(unsigned int f) const;
+
+    /**
+     * Whether a face at slave @p s meets candidate face @p f (one not
+     * sharing a vertex with it): an exact test, so a trial state in which
+     * the surface has gone through itself is refused.
+     */
+    bool
+    faces_meet(unsigned int s, unsigned int f) const;
+
+    /** The slave @p s against the symmetry plane. */
+    void
+    add_plane(unsigned int    s,
+              double          k,
+              bool            with_matrix,
+              const AddLocal &add,
+              double         &energy);
+
+    /**
+     * Condense a contribution through the surface's constraints and add it
+     * (an empty @p matrix: residual only).
+     */
+    void
+    add_condensed(std::vector<types::global_dof_index> dofs,
+                  FullMatrix<double>                   matrix,
+                  Vector<double>                       residual,
+                  const AddLocal                      &add) const;
+
+    /** DoFs of the pair (slave, then the face's vertices). */
+    std::vector<types::global_dof_index>
+    pair_dofs(unsigned int s, unsigned int f) const;
+
+    std::string             enable    = "auto";
+    double                  penalty   = 10.;
+    double                  skin      = 0.2;
+    double                  proximity = 1.;
+    bool                    use_plane = true;
+    bool                    on        = false;
+    const ModelAccess<dim> *access    = nullptr;
+    ContactSurface<dim>     surface;
+    /** Owned slaves, their candidate faces, positions when listed. */
+    std::vector<unsigned int>              slaves;
+    std::vector<std::vector<unsigned int>> candidates;
+    std::vector<Point<dim>>                listed_at;
+    /** Pairs the sparsity pattern holds (a superset of the candidates). */
+    std::set<std::pair<unsigned int, unsigned int>> pattern;
+    mutable bool                                    changed = true;
+    /** The symmetry plane and the side the body is on (+1 or -1). */
+    std::optional<SymmetryPlane> plane;
+    double                       side = 1.;
+    /** Penetration δ − g of each owned slave at the last assembly. */
+    std::vector<double> penetration;
+    double              last_energy = 0.;
+  };
+} // namespace sulcus
+
+#endif
