@@ -146,16 +146,17 @@ namespace sulcus
   std::vector<typename ContactTerm<dim>::Push>
   ContactTerm<dim>::pushes(const unsigned int i) const
   {
-    const unsigned int s         = slaves[i];
-    const Point<dim>  &x_s       = surface.position(s);
-    const double       delta     = skin * surface.spacing(s);
-    const double       tolerance = 1e-9 * delta;
-    const auto        &own       = surface.faces_touching(s);
+    const unsigned int s            = slaves[i];
+    const Point<dim>  &x_s          = surface.position(s);
+    const double       delta        = skin * surface.spacing(s);
+    const double       tolerance    = 1e-9 * delta;
+    const auto        &own          = surface.faces_touching(s);
+    const auto         is_candidate = [&](const unsigned int f) {
+      return std::binary_search(candidates[i].begin(), candidates[i].end(), f);
+    };
     // The faces of the complex: the candidates and the faces at s.
-    const auto present = [&](const unsigned int f)
-    {
-      return std::binary_search(candidates[i].begin(), candidates[i].end(), f)
-             || std::find(own.begin(), own.end(), f) != own.end();
+    const auto present = [&](const unsigned int f) {
+      return is_candidate(f) || std::binary_search(own.begin(), own.end(), f);
     };
     std::vector<Push> result;
     // An edge or a vertex met exactly has no direction to push along.
@@ -175,9 +176,6 @@ namespace sulcus
                                        - face.begin());
     };
 
-    const auto is_candidate = [&](const unsigned int f) {
-      return std::binary_search(candidates[i].begin(), candidates[i].end(), f);
-    };
     // The faces of the complex through the segment a–b (both ends on it;
     // a face touching a hanging vertex counts).
     const auto faces_at_edge = [&](const unsigned int a, const unsigned int b)
