@@ -5,12 +5,16 @@ isotropically by the stretch s, pressing on the lower one through the
 penalty of the contact term. Plane strain, neo-Hookean with shear modulus mu
 and bulk modulus K (doc/theory.md). Prints the contact pressure p (the
 compressive first Piola-Kirchhoff stress -P_yy), the stretches of the two
-blocks and the penetration into the skin, pen = p / (2 k) with
-k = kappa K / a (both faces are slaves, so the interface carries 2 k pen).
+blocks and the penetration into the skin, pen = delta - gap, from
+p = 2 k f(pen) with k = kappa K / a (both faces are slaves, so the
+interface carries twice the force of one) and the force law of the
+penalty with onset width w (doc/theory.md, "Contact"):
+f(r) = r for r >= w/2, (r + w/2)^2 / (2 w) for |r| < w/2, 0 below.
 
-  exact.py s H mu K kappa a gap0 skin
+  exact.py s H mu K kappa a gap0 skin [w]
 
-with gap0 the initial gap and skin the skin thickness (absolute)."""
+with gap0 the initial gap, skin the skin thickness and w the onset width
+(absolute; default 0, the plain quadratic penalty)."""
 import math
 import sys
 
@@ -24,17 +28,24 @@ def p_yy(lam, s, mu, K):
     return s * s * dW / s  # det G * dW/dA_yy * G^-1_yy
 
 
-def solve(s, H, mu, K, kappa, a, gap0, skin):
+def force(r, w):
+    """The penalty force per unit k of the overlap r."""
+    if w > 0.0 and r < 0.5 * w:
+        return 0.0 if r <= -0.5 * w else (r + 0.5 * w) ** 2 / (2.0 * w)
+    return r
+
+
+def solve(s, H, mu, K, kappa, a, gap0, skin, w=0.0):
     k = kappa * K / a
     # Unknowns: lam1 (lower), lam2 (upper), pen. Equations:
-    #   P(lam1, 1) = -2 k pen,  P(lam2, s) = -2 k pen,
+    #   P(lam1, 1) = -2 k f(pen),  P(lam2, s) = -2 k f(pen),
     #   gap0 + 2H - (lam1 + lam2) H = skin - pen.
     x = [1.0, s, 0.0]
 
     def residual(x):
         lam1, lam2, pen = x
-        return [p_yy(lam1, 1.0, mu, K) + 2 * k * pen,
-                p_yy(lam2, s, mu, K) + 2 * k * pen,
+        return [p_yy(lam1, 1.0, mu, K) + 2 * k * force(pen, w),
+                p_yy(lam2, s, mu, K) + 2 * k * force(pen, w),
                 gap0 + 2 * H - (lam1 + lam2) * H - skin + pen]
 
     for _ in range(100):
@@ -70,6 +81,6 @@ def solve(s, H, mu, K, kappa, a, gap0, skin):
 
 
 if __name__ == "__main__":
-    args = [float(v) for v in sys.argv[1:9]]
+    args = [float(v) for v in sys.argv[1:10]]
     for key, value in solve(*args).items():
         print(f"{key} {value:.10g}")

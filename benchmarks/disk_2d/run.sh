@@ -1,7 +1,7 @@
 #!/bin/sh
 # The default 2D disk (parameter_files/default.prm: paper human parameters,
 # rate schedule) grown to t = 1 on the graded meshes G3 C2, G4 C2 (the
-# shipped one) and G4 C3 with the energy globalisation (Newton ≤ 40), one
+# shipped one) and G4 C3 with the energy globalisation (as default.prm; Newton ≤ 40), one
 # after another on one core, to measure how the number of folds and GI(1)
 # converge under refinement of the surface layer. LIMIT (seconds, default
 # 14400) stops a run that crawls. summarise.py writes results.csv here.
@@ -24,7 +24,7 @@ for mesh in $meshes; do
   rm -rf "$dir" && mkdir -p "$dir"
   sed -e "s/set Global refinements *=.*/set Global refinements = $global/" \
       -e "s/set Cortex refinements *=.*/set Cortex refinements = $cortex/" \
-      -e 's/set Max iterations *=.*/set Max iterations = 40\n  set Globalisation = energy/' \
+      -e "s/set Max iterations *=.*/set Max iterations = 40/" \
       "$top/parameter_files/default.prm" > "$dir/case.prm"
   start=$(date +%s.%N)
   status=0

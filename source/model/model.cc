@@ -204,11 +204,11 @@ namespace sulcus
       // of the contact search and pairs in a step can be read off.
       TimerOutput::Scope global_scope(timer, "global terms (contact)");
       for (unsigned int k = 0; k < term_list.size(); ++k)
-        result.valid = term_list[k]->assemble_global(ghosted,
-                                                     tangent != nullptr,
-                                                     add,
-                                                     energies[k])
-                       && result.valid;
+        result.crossed = !term_list[k]->assemble_global(ghosted,
+                                                        tangent != nullptr,
+                                                        add,
+                                                        energies[k])
+                         || result.crossed;
     }
     if (tangent != nullptr)
       tangent->compress(VectorOperation::add);
@@ -218,7 +218,9 @@ namespace sulcus
 
     // Every rank learns whether any rank met det A <= 0.
     const MPI_Comm comm = disc->comm;
-    result.valid        = Utilities::MPI::min(result.valid ? 1 : 0, comm) == 1;
+    result.crossed = Utilities::MPI::max(result.crossed ? 1 : 0, comm) == 1;
+    result.valid
+      = Utilities::MPI::min(result.valid && !result.crossed ? 1 : 0, comm) == 1;
     Utilities::MPI::sum(energies, comm, energies);
     for (unsigned int k = 0; k < term_list.size(); ++k)
     {

@@ -30,6 +30,7 @@ namespace sulcus
                                                    "displacement_h1_error",
                                                    "support_reaction",
                                                    "contact_pairs",
+                                                   "contact_edge_pairs",
                                                    "contact_energy",
                                                    "max_penetration",
                                                    "max_relative_penetration"};

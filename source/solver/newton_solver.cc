@@ -138,7 +138,9 @@ namespace sulcus
       if (energy && prm.verbose)
         pcout << "    newton " << it << ": |R| = " << norm0 << " -> "
               << (result.failure.empty() ? a.residual_norm : -1.) << " (shift "
-              << shift << ", tol " << tolerance << ")" << std::endl;
+              << shift << ", alpha " << accepted_alpha << ", refused "
+              << refused_trials << " (" << crossing_trials << " crossing), tol "
+              << tolerance << ")" << std::endl;
       if (!result.failure.empty())
         return result;
       result.iterations = it + 1;
@@ -223,7 +225,10 @@ namespace sulcus
       Utilities::MPI::sum(sums, disc.comm, sums);
       minimum_shift = 1e-4 * sums[0] / sums[1];
     }
-    double applied = 0.;
+    double applied  = 0.;
+    accepted_alpha  = 0.;
+    refused_trials  = 0;
+    crossing_trials = 0;
     for (unsigned int attempt = 0; attempt <= prm.max_shifts; ++attempt)
     {
       if (attempt > 0)
@@ -280,10 +285,13 @@ namespace sulcus
         const bool   decrease = b.potential <= pi0 - 1e-4 * alpha * descent
                               || (std::abs(b.potential - pi0) <= roundoff
                                   && b.residual_norm < norm0);
+        refused_trials += b.valid ? 0 : 1;
+        crossing_trials += b.crossed ? 1 : 0;
         if (b.valid && decrease)
         {
-          u = trial;
-          a = with_matrix ? b : assemble(u, true);
+          accepted_alpha = alpha;
+          u              = trial;
+          a              = with_matrix ? b : assemble(u, true);
           // A full step: the shift was not needed this time.
           if (ls == 0)
             shift = shift / 10. < minimum_shift ? 0. : shift / 10.;

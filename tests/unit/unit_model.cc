@@ -334,11 +334,14 @@ end
   /**
    * Two blocks closer than the skin, with different cells across (so that
    * slaves face the interiors, edges and vertices of the other block's
-   * faces): the contact energy, residual and tangent are consistent.
+   * faces): the contact energy, residual and tangent are consistent, with
+   * the plain quadratic penalty and with the C² onset of width @p onset
+   * (a fraction of the skin δ; 1.9 makes the law cubic for φ > 0.05 δ,
+   * which holds for the facing slaves at φ = 0.01 since δ < 0.2).
    */
   template <int dim>
   void
-  check_contact()
+  check_contact(const std::string &onset)
   {
     Setup<dim>  s("set Dimension = " + std::to_string(dim) + R"(
 subsection Scene
@@ -358,6 +361,8 @@ subsection Cortex
 end
 subsection Contact
   set Enable = true
+  set Onset  = )" + onset
+                 + R"(
 end
 )");
     Model<dim> &model = *s.model;
@@ -367,14 +372,16 @@ end
     model.prepare_step(zero);
     check_consistency(s,
                       std::to_string(dim)
-                        + "D: two blocks closer than the contact skin",
+                        + "D: two blocks closer than the contact skin, onset "
+                        + onset,
                       random_vector(s.disc, 1e-3),
                       1e-7);
-    // Every facing vertex is in contact: 9 + 11 in 2D, 25 + 36 in 3D.
+    // Every facing vertex is in contact: 9 + 11 in 2D, 25 + 36 in 3D; in
+    // 3D the edges of the two faces that cross at the gap are guarded.
     for (const auto &term : model.terms())
       for (const auto &[column, value] : term->statistics())
-        if (column == "contact_pairs")
-          deallog << "contact pairs: " << value << std::endl;
+        if (column == "contact_pairs" || column == "contact_edge_pairs")
+          deallog << column << ": " << value << std::endl;
   }
 
   /** A linear field per component of the pre-strain. */
@@ -625,6 +632,9 @@ main(int argc, char **argv)
   check_history_transfer(2);
   check_prestrain();
   check_stages();
-  check_contact<2>();
-  check_contact<3>();
+  for (const std::string onset : {"0", "1.9"})
+  {
+    check_contact<2>(onset);
+    check_contact<3>(onset);
+  }
 }

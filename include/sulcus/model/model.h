@@ -29,6 +29,8 @@ namespace sulcus
   {
     /** det A > 0 everywhere and |R| finite (reduced over all ranks). */
     bool valid = true;
+    /** A global term refused the state (the surface went through itself). */
+    bool crossed = false;
     /** Stored elastic energy (the terms that say they are elastic). */
     double energy = 0.;
     /** The incremental potential Π of all terms: R is its gradient. */

@@ -127,6 +127,13 @@ namespace sulcus
     double shift = 0.;
     /** Smallest nonzero λ: 1e-4 of the ratio of mean diagonals of K, M. */
     double minimum_shift = 0.;
+    /**
+     * The last energy update, for the verbose trace: the step length taken
+     * and the trials refused as inadmissible (det F <= 0, a crossing).
+     */
+    double       accepted_alpha  = 0.;
+    unsigned int refused_trials  = 0;
+    unsigned int crossing_trials = 0;
   };
 } // namespace sulcus
 

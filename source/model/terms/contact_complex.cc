@@ -113,6 +113,20 @@ namespace sulcus
         if (pattern.emplace(s, f).second)
           changed = true;
     }
+    if constexpr (dim == 3)
+      if (edge_guard > 0.)
+        make_edge_lists(from,
+                        to,
+                        [&](const Point<dim> &lo, const Point<dim> &hi)
+                        {
+                          std::vector<unsigned int> faces;
+                          for (auto it = tree.qbegin(bgi::intersects(
+                                 Box(to_boost(lo), to_boost(hi))));
+                               it != tree.qend();
+                               ++it)
+                            faces.push_back(it->second);
+                          return faces;
+                        });
     listed_at = to;
     // Every rank must know whether any rank's pattern grew.
     changed
@@ -136,7 +150,7 @@ namespace sulcus
       return;
     }
     // The positions are replicated: every rank sees the same largest move.
-    if (largest_move() > 0.5 * (proximity - skin))
+    if (largest_move() > 0.5 * (proximity - reach()))
       make_lists(start, start);
   }
 
@@ -165,7 +179,7 @@ namespace sulcus
     {
       const auto   x   = pair_coordinates<dim>(x_s, face_points(f));
       const double phi = feature_distance<dim>(x.data(), feature);
-      if (phi > -delta && phi < delta
+      if (phi > -delta && phi < reach() * surface.spacing(s)
           && (feature.kind == Feature::interior || phi > tolerance))
         result.push_back({f, feature, phi, weight});
     };
@@ -319,7 +333,7 @@ namespace sulcus
   ContactTerm<dim>::state_covered(const TrilinosWrappers::MPI::Vector &u)
   {
     surface.update(u);
-    if (largest_move() <= 0.5 * (proximity - skin))
+    if (largest_move() <= 0.5 * (proximity - reach()))
       return true;
     if (listed_at.size() != surface.n_vertices())
       return false;

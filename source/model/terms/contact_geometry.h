@@ -4,9 +4,11 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sulcus
 {
@@ -33,6 +35,33 @@ namespace sulcus
       } kind;
       unsigned int i = 0, j = 0;
     };
+
+    /**
+     * The penalty potential per unit k A of an overlap r = δ − φ, with its
+     * stiffness raised from zero over the width @p w centred on φ = δ:
+     *
+     *   ψ = 0                     for r ≤ −w/2,
+     *   ψ = (r + w/2)³ / (6 w)    for −w/2 < r < w/2,
+     *   ψ = r² / 2 + w² / 24      for r ≥ w/2,
+     *
+     * so ψ, ψ' and ψ'' are continuous and the force ψ' = r is the plain
+     * quadratic law's once the overlap exceeds w/2. With w = 0 the tangent
+     * jumps from 0 to k A where a vertex enters the skin, and Newton's
+     * iterates can flip a vertex in and out of it on alternate iterations
+     * (the coarse ellipsoid stalled so at t = 0.45). Templated so that
+     * Sacado differentiates it twice.
+     */
+    template <typename T>
+    T
+    penalty_potential(const T &r, const double w)
+    {
+      if (w > 0. && r < 0.5 * w)
+      {
+        const T q = r + 0.5 * w;
+        return q * q * q / (6. * w);
+      }
+      return 0.5 * r * r + w * w / 24.;
+    }
 
     /** |v|, templated for Sacado. */
     template <int dim, typename T>
@@ -105,6 +134,94 @@ namespace sulcus
                 + n[2] * (s[2] - a[2]))
                / norm<3>(n);
       }
+    }
+
+    /**
+     * The closest points of two segments p1–q1 and p2–q2 (3D): each
+     * parameter is clamped to 0 or 1 or free (2), and their distance.
+     */
+    struct SegmentPair
+    {
+      unsigned int s = 2, t = 2;
+      double       distance = 0.;
+    };
+
+    inline SegmentPair
+    closest_points(const Point<3> &p1,
+                   const Point<3> &q1,
+                   const Point<3> &p2,
+                   const Point<3> &q2)
+    {
+      const Tensor<1, 3> u = q1 - p1, v = q2 - p2, r = p1 - p2;
+      const double       a = u * u, e = v * v, b = u * v, c = u * r, f = v * r;
+      const double       denom = a * e - b * b;
+      // Parallel segments: any s; take the end s = 0 and clamp t.
+      double s = denom > 1e-14 * a * e
+                   ? std::clamp((b * f - c * e) / denom, 0., 1.)
+                   : 0.;
+      double t = (b * s + f) / e;
+      if (t < 0.)
+      {
+        t = 0.;
+        s = std::clamp(-c / a, 0., 1.);
+      }
+      else if (t > 1.)
+      {
+        t = 1.;
+        s = std::clamp((b - c) / a, 0., 1.);
+      }
+      const auto kind = [](const double l) -> unsigned int
+      { return l <= 0. ? 0 : (l >= 1. ? 1 : 2); };
+      return {kind(s), kind(t), (r + s * u - t * v).norm()};
+    }
+
+    /**
+     * The distance of the segments x[0..3)–x[3..6) and x[6..9)–x[9..12)
+     * with the closest-point case @p pair, times the mollifier
+     * m(|u × v|²) that takes the term to zero as the segments turn
+     * parallel (there the closest points are not unique and the vertex
+     * terms hold the walls): m(y) = (y/ε)(2 − y/ε) for y < ε = 10⁻³ |u|²
+     * |v|², else 1. Both returned, templated for Sacado: the distance is
+     * C¹ in the positions where the closest points are unique.
+     */
+    template <typename T>
+    std::pair<T, T>
+    segment_distance(const T *x, const SegmentPair &pair)
+    {
+      T u[3], v[3], r[3];
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        u[c] = x[3 + c] - x[c];
+        v[c] = x[9 + c] - x[6 + c];
+        r[c] = x[c] - x[6 + c];
+      }
+      const auto dot = [](const T *p, const T *q)
+      { return T(p[0] * q[0] + p[1] * q[1] + p[2] * q[2]); };
+      const T a = dot(u, u), e = dot(v, v), b = dot(u, v), c = dot(u, r),
+              f = dot(v, r);
+      T s = double(pair.s), t = double(pair.t);
+      if (pair.s == 2 && pair.t == 2)
+      {
+        const T denom = a * e - b * b;
+        s             = (b * f - c * e) / denom;
+        t             = (a * f - b * c) / denom;
+      }
+      else if (pair.s == 2)
+        s = (b * t - c) / a;
+      else if (pair.t == 2)
+        t = (b * s + f) / e;
+      T w[3], n[3];
+      for (unsigned int k = 0; k < 3; ++k)
+        w[k] = r[k] + s * u[k] - t * v[k];
+      n[0]        = u[1] * v[2] - u[2] * v[1];
+      n[1]        = u[2] * v[0] - u[0] * v[2];
+      n[2]        = u[0] * v[1] - u[1] * v[0];
+      const T eps = 1e-3 * a * e;
+      const T y   = dot(n, n);
+      T       m   = 1.;
+      if (y < eps)
+        m = (y / eps) * (2. - y / eps);
+      return {norm<3>(w), m};
     }
 
     /** Parameter of the projection of @p s onto the line through a, b. */

@@ -8,6 +8,7 @@
 #include <Sacado.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "contact_term.h"
@@ -43,6 +44,21 @@ namespace sulcus
                       "Thickness of the repulsive skin, a fraction of the "
                       "local surface spacing a: surfaces closer than this "
                       "push each other apart.");
+    prm.declare_entry("Onset",
+                      "0",
+                      Patterns::Double(0.),
+                      "Width, a fraction of the skin, over which the "
+                      "penalty stiffness rises from zero to κ K / a, "
+                      "centred on the skin distance (doc/theory.md, "
+                      "\"Contact\"): the energy is then C² where a vertex "
+                      "enters the skin. 0: the plain quadratic penalty (C¹).");
+    prm.declare_entry("Edge guard",
+                      "0.5",
+                      Patterns::Double(0.),
+                      "3D: two edges of the surface that share no point "
+                      "push each other apart once they come closer than "
+                      "this fraction of the skin (the vertex terms cannot "
+                      "see edges passing through each other). 0: off.");
     prm.declare_entry("Proximity",
                       "1",
                       Patterns::Double(),
@@ -65,20 +81,26 @@ namespace sulcus
   ContactTerm<dim>::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Contact");
-    enable    = prm.get("Enable");
-    penalty   = prm.get_double("Penalty factor");
-    skin      = prm.get_double("Skin");
-    proximity = prm.get_double("Proximity");
-    use_plane = prm.get_bool("Symmetry plane");
+    enable     = prm.get("Enable");
+    penalty    = prm.get_double("Penalty factor");
+    skin       = prm.get_double("Skin");
+    onset      = prm.get_double("Onset");
+    edge_guard = prm.get_double("Edge guard");
+    proximity  = prm.get_double("Proximity");
+    use_plane  = prm.get_bool("Symmetry plane");
     prm.leave_subsection();
     if (!(penalty > 0.))
       throw InputError("Contact/Penalty factor",
                        "the penalty factor must be positive");
     if (!(skin > 0.))
       throw InputError("Contact/Skin", "the skin must be positive");
-    if (!(proximity > skin))
+    if (!(onset < 2.))
+      throw InputError("Contact/Onset",
+                       "the onset width must be below 2 (twice the skin)");
+    if (!(proximity > reach()))
       throw InputError("Contact/Proximity",
-                       "the proximity distance must exceed the skin");
+                       "the proximity distance must exceed the reach of the "
+                       "skin, Skin · (1 + Onset / 2)");
   }
 
 
@@ -109,6 +131,9 @@ namespace sulcus
       if (surface.is_owned(v))
         slaves.push_back(v);
     candidates.assign(slaves.size(), {});
+    edges.clear();
+    edge_candidates.clear();
+    edge_pairs = 0;
     penetration.assign(slaves.size(), 0.);
     listed_at.clear();
     pattern.clear();
@@ -170,20 +195,9 @@ namespace sulcus
       }
     }
     const AD2 overlap = delta - feature_distance<dim>(x, feature);
-    const AD2 e       = 0.5 * kA * overlap * overlap;
-    energy += e.val().val();
-
-    std::vector<types::global_dof_index> dofs = pair_dofs(s, f);
-    FullMatrix<double> matrix(with_matrix ? N : 0, with_matrix ? N : 0);
-    Vector<double>     residual(N);
-    for (unsigned int i = 0; i < N; ++i)
-    {
-      residual(i) = e.dx(i).val();
-      if (with_matrix)
-        for (unsigned int j = 0; j < N; ++j)
-          matrix(i, j) = e.dx(i).dx(j);
-    }
-    add_condensed(dofs, matrix, residual, add);
+    const AD2 e
+      = kA * internal::contact::penalty_potential<AD2>(overlap, onset * delta);
+    add_differentiated(e, pair_dofs(s, f), with_matrix, add, energy);
   }
 
 
@@ -213,19 +227,20 @@ namespace sulcus
                               const AddLocal    &add,
                               double            &energy)
   {
+    using AD1          = Sacado::Fad::SFad<double, 1>;
+    using AD2          = Sacado::Fad::SFad<AD1, 1>;
     const double delta = skin * surface.spacing(s);
     const double gap
       = side * (surface.position(s)[plane->axis] - plane->position);
-    if (!(gap < delta))
+    if (!(gap < reach() * surface.spacing(s)))
       return;
     const double kA = k * surface.tributary_measure(s);
-    energy += 0.5 * kA * (delta - gap) * (delta - gap);
-    FullMatrix<double> matrix(with_matrix ? 1 : 0, with_matrix ? 1 : 0);
-    Vector<double>     residual(1);
-    residual(0) = -kA * (delta - gap) * side;
-    if (with_matrix)
-      matrix(0, 0) = kA;
-    add_condensed({surface.dof(s, plane->axis)}, matrix, residual, add);
+    // The unknown is the slave's coordinate normal to the plane.
+    const AD2 x(1, 0, AD1(1, 0, surface.position(s)[plane->axis]));
+    const AD2 e = kA * internal::contact::penalty_potential<AD2>(
+                         delta - side * (x - plane->position), onset * delta);
+    add_differentiated(
+      e, {surface.dof(s, plane->axis)}, with_matrix, add, energy);
   }
 
 
@@ -248,7 +263,7 @@ namespace sulcus
       const unsigned int s     = slaves[i];
       const double       delta = skin * surface.spacing(s);
       const double       k     = penalty * K / surface.spacing(s);
-      penetration[i]           = 0.;
+      penetration[i]           = -std::numeric_limits<double>::infinity();
       for (const unsigned int f : candidates[i])
         crossed = crossed || faces_meet(s, f);
       for (const Push &push : pushes(i))
@@ -265,9 +280,11 @@ namespace sulcus
         add_plane(s, k, with_matrix, add, sum);
         const double gap
           = side * (surface.position(s)[plane->axis] - plane->position);
-        penetration[i] = std::max(penetration[i], delta - gap);
+        if (gap < reach() * surface.spacing(s))
+          penetration[i] = std::max(penetration[i], delta - gap);
       }
     }
+    edge_pairs = edge_guard > 0. ? add_edge_pairs(with_matrix, add, sum) : 0;
     energy += sum;
     last_energy = sum;
     // A trial state in which a vertex went through a face is not
@@ -305,19 +322,27 @@ namespace sulcus
   ContactTerm<dim>::statistics() const
   {
     const MPI_Comm comm    = access->discretisation.comm;
-    double         largest = 0., relative = 0., pairs = 0.;
+    const double   none    = -std::numeric_limits<double>::infinity();
+    double         largest = none, relative = none, pairs = 0.;
     for (unsigned int i = 0; i < slaves.size(); ++i)
-      if (penetration[i] > 0.)
+      if (penetration[i] > none)
       {
         pairs += 1.;
         largest = std::max(largest, penetration[i]);
         relative
           = std::max(relative, penetration[i] / surface.spacing(slaves[i]));
       }
-    return {{"contact_pairs", Utilities::MPI::sum(pairs, comm)},
+    // Slaves held in the onset band have δ − φ < 0; with none in contact
+    // the columns read 0.
+    const double n       = Utilities::MPI::sum(pairs, comm);
+    const auto   reduced = [&](const double v)
+    { return n > 0. ? Utilities::MPI::max(v, comm) : 0.; };
+    return {{"contact_pairs", n},
+            {"contact_edge_pairs",
+             Utilities::MPI::sum(double(edge_pairs), comm)},
             {"contact_energy", Utilities::MPI::sum(last_energy, comm)},
-            {"max_penetration", Utilities::MPI::max(largest, comm)},
-            {"max_relative_penetration", Utilities::MPI::max(relative, comm)}};
+            {"max_penetration", reduced(largest)},
+            {"max_relative_penetration", reduced(relative)}};
   }
 
 
@@ -332,7 +357,8 @@ namespace sulcus
     std::vector<double> local;
     for (unsigned int i = 0; i < slaves.size(); ++i)
       local.insert(local.end(),
-                   {double(surface.dof(slaves[i], 0)), penetration[i]});
+                   {double(surface.dof(slaves[i], 0)),
+                    std::max(penetration[i], 0.)});
     for (const auto &part :
          Utilities::MPI::all_gather(access->discretisation.comm, local))
       for (std::size_t i = 0; i < part.size(); i += 2)

@@ -5,6 +5,7 @@
 #include <sulcus/model/contact_surface.h>
 #include <sulcus/model/term.h>
 
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -27,6 +28,7 @@ namespace sulcus
    *
    *   E = Σ w ½ k A_s ⟨δ_s − φ⟩²,   k = κ K / a_s,   δ_s = skin · a_s,
    *
+   * (or its C² variant with a cubic onset, penalty_potential())
    * sums over the faces near s and the edges and vertices they share,
    * with the weights w = ±1 of inclusion–exclusion (see pushes()), so
    * that it is C¹ and counts a wall once: the walls of a sulcus repel
@@ -38,6 +40,9 @@ namespace sulcus
    * (Sacado), so Newton keeps converging quadratically. A trial state in
    * which a face at a slave meets one of its candidates (an exact test) is
    * refused, as det F <= 0 is, so the line search never accepts a crossing.
+   * In 3D the vertex terms cannot see two edges passing through each
+   * other; an edge guard (add_edge_pairs()) pushes such edges apart, or
+   * the exact test would stop Newton's descent in a tight fold.
    *
    * Candidate faces come from an R-tree of the faces' bounding boxes
    * within the proximity distance (a multiple of a_s); they are refreshed
@@ -107,6 +112,16 @@ namespace sulcus
     }
 
   private:
+    /**
+     * Where the penalty starts, over a: the skin and half the onset width
+     * beyond it.
+     */
+    double
+    reach() const
+    {
+      return skin * (1. + 0.5 * onset);
+    }
+
     /** The largest move of a vertex since the lists were made, over a_v. */
     double
     largest_move() const;
@@ -119,6 +134,29 @@ namespace sulcus
     void
     make_lists(const std::vector<Point<dim>> &from,
                const std::vector<Point<dim>> &to);
+
+    /**
+     * The edge guard (3D): the owned edges of the surface (those whose
+     * first vertex, the smaller index, this rank owns) and the edges near
+     * each that share no point with it in the reference, from the faces
+     * that @p faces_in_box finds in a box (doc/theory.md, "Contact").
+     */
+    void
+    make_edge_lists(
+      const std::vector<Point<dim>> &from,
+      const std::vector<Point<dim>> &to,
+      const std::function<std::vector<unsigned int>(const Point<dim> &,
+                                                    const Point<dim> &)>
+        &faces_in_box);
+
+    /**
+     * The edge-guard terms: ½ k A m ⟨δ_e − d⟩² for every pair of listed
+     * edges closer than δ_e = Edge guard · δ (d their distance, m the
+     * mollifier of segment_distance()), added to the system. Returns the
+     * number of pairs that act.
+     */
+    unsigned int
+    add_edge_pairs(bool with_matrix, const AddLocal &add, double &energy);
 
     /** The current positions of the surface's vertices. */
     std::vector<Point<dim>>
@@ -197,29 +235,66 @@ namespace sulcus
                   Vector<double>                       residual,
                   const AddLocal                      &add) const;
 
+    /**
+     * Add the energy @p e of a term (a twice-differentiated Sacado number
+     * in the unknowns @p dofs), its gradient and, with @p with_matrix, its
+     * Hessian.
+     */
+    template <typename AD2>
+    void
+    add_differentiated(const AD2                           &e,
+                       std::vector<types::global_dof_index> dofs,
+                       bool                                 with_matrix,
+                       const AddLocal                      &add,
+                       double                              &energy) const
+    {
+      const unsigned int n = dofs.size();
+      energy += e.val().val();
+      FullMatrix<double> matrix(with_matrix ? n : 0, with_matrix ? n : 0);
+      Vector<double>     residual(n);
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        residual(i) = e.dx(i).val();
+        if (with_matrix)
+          for (unsigned int j = 0; j < n; ++j)
+            matrix(i, j) = e.dx(i).dx(j);
+      }
+      add_condensed(std::move(dofs), std::move(matrix), std::move(residual), add);
+    }
+
     /** DoFs of the pair (slave, then the face's vertices). */
     std::vector<types::global_dof_index>
     pair_dofs(unsigned int s, unsigned int f) const;
 
-    std::string             enable    = "auto";
-    double                  penalty   = 10.;
-    double                  skin      = 0.2;
-    double                  proximity = 1.;
-    bool                    use_plane = true;
-    bool                    on        = false;
-    const ModelAccess<dim> *access    = nullptr;
+    std::string             enable     = "auto";
+    double                  penalty    = 10.;
+    double                  skin       = 0.2;
+    double                  onset      = 0.;
+    double                  edge_guard = 0.5;
+    double                  proximity  = 1.;
+    bool                    use_plane  = true;
+    bool                    on         = false;
+    const ModelAccess<dim> *access     = nullptr;
     ContactSurface<dim>     surface;
     /** Owned slaves, their candidate faces, positions when listed. */
     std::vector<unsigned int>              slaves;
     std::vector<std::vector<unsigned int>> candidates;
     std::vector<Point<dim>>                listed_at;
+    /** Owned edges and, for each, the edges it is guarded against. */
+    std::vector<std::array<unsigned int, 2>>              edges;
+    std::vector<std::vector<std::array<unsigned int, 2>>> edge_candidates;
+    /** Edge pairs acting at the last assembly (owned edges). */
+    unsigned int edge_pairs = 0;
     /** Pairs the sparsity pattern holds (a superset of the candidates). */
     std::set<std::pair<unsigned int, unsigned int>> pattern;
     mutable bool                                    changed = true;
     /** The symmetry plane and the side the body is on (+1 or -1). */
     std::optional<SymmetryPlane> plane;
     double                       side = 1.;
-    /** Penetration δ − g of each owned slave at the last assembly. */
+    /**
+     * Penetration δ − φ of each owned slave at the last assembly (the
+     * largest over its pushing terms; −∞ if none pushes).
+     */
     std::vector<double> penetration;
     double              last_energy = 0.;
   };
