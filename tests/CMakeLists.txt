@@ -15,6 +15,7 @@
 #   mesh/        mesh import: each reader, each refusal, the tet-to-hex split
 #   morph/       sulcus-morph on small surfaces
 #   data/        both programs on the real brain surfaces (SULCUS_DATA_DIR)
+#   shipped/     every parameter_files/*.prm passes --validate (plain CTest)
 add_executable(sulcus_test_case run_case_main.cc)
 target_compile_definitions(sulcus_test_case PRIVATE
   SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh"
@@ -35,7 +36,7 @@ add_dependencies(sulcus_morph_test_case sulcus-morph)
 set_target_properties(sulcus_morph_test_case PROPERTIES LINK_DEPENDS
   "$<TARGET_FILE:sulcus-morph>;${CMAKE_CURRENT_SOURCE_DIR}/run_morph_case.sh")
 
-foreach(_topic unit physics folding adaptivity bad_input mesh morph)
+foreach(_topic unit physics folding adaptivity bad_input mesh morph shipped)
   add_subdirectory(${_topic})
 endforeach()
 if(EXISTS "${SULCUS_DATA_DIR}/yin2025")
