@@ -15,7 +15,8 @@
 #   mesh/        mesh import: each reader, each refusal, the tet-to-hex split
 #   morph/       sulcus-morph on small surfaces
 #   data/        both programs on the real brain surfaces (SULCUS_DATA_DIR)
-#   shipped/     every parameter_files/*.prm passes --validate (plain CTest)
+#   shipped/     every parameter_files/*.prm passes --validate, every
+#                parameter is documented (plain CTest)
 add_executable(sulcus_test_case run_case_main.cc)
 target_compile_definitions(sulcus_test_case PRIVATE
   SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh"

@@ -27,7 +27,11 @@ namespace sulcus
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      FileOutput<dim>::declare_flag(prm, "Write solution", "");
+      FileOutput<dim>::declare_flag(
+        prm,
+        "Write solution",
+        "The displacement and the cell fields at the output times: "
+        "solution-NNNNN.pvtu with one .vtu per rank, and solution.pvd.");
     }
 
     void

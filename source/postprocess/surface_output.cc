@@ -23,7 +23,11 @@ namespace sulcus
     static void
     declare_parameters(ParameterHandler &prm)
     {
-      FileOutput<dim>::declare_flag(prm, "Write surface", "");
+      FileOutput<dim>::declare_flag(
+        prm,
+        "Write surface",
+        "The deformed outer surface at the output times: "
+        "surface-NNNNN.vtu (2D) or .ply (3D) and surface-final.*.");
       FileOutput<dim>::declare_flag(
         prm,
         "Write PNG",

@@ -110,7 +110,10 @@ namespace sulcus
                       "1e-5",
                       Patterns::Double(0.),
                       "Below this Δt the run stops with exit code 3.");
-    prm.declare_entry("Maximum step", "0.05", Patterns::Double(0.), "");
+    prm.declare_entry("Maximum step",
+                      "0.05",
+                      Patterns::Double(0.),
+                      "Δt never grows beyond this.");
     prm.declare_entry("Step growth factor",
                       "1.5",
                       Patterns::Double(1.),
@@ -183,12 +186,21 @@ namespace sulcus
                       Patterns::Bool(),
                       "Tighten the inner tolerance as Newton converges "
                       "(choice 2, γ = 0.9, exponent 2).");
-    prm.declare_entry("Max iterations", "2000", Patterns::Integer(1), "");
+    prm.declare_entry("Max iterations",
+                      "2000",
+                      Patterns::Integer(1),
+                      "Iterations of CG or GMRES before the linear solve "
+                      "counts as failed (the energy globalisation then "
+                      "shifts the tangent, the others cut the step back).");
     prm.declare_entry("AMG aggregation threshold",
                       "1e-4",
                       Patterns::Double(0., 1.),
-                      "");
-    prm.declare_entry("AMG smoother sweeps", "2", Patterns::Integer(1), "");
+                      "ML's aggregation threshold: couplings weaker than "
+                      "this (relative) are dropped when the AMG coarsens.");
+    prm.declare_entry("AMG smoother sweeps",
+                      "2",
+                      Patterns::Integer(1),
+                      "Sweeps of ML's Chebyshev smoother per level.");
     prm.leave_subsection();
   }
 

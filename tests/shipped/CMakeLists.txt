@@ -21,3 +21,7 @@ foreach(_file ${_shipped})
     FAIL_REGULAR_EXPRESSION "error"
     TIMEOUT 300)
 endforeach()
+
+add_test(NAME shipped/parameters_documented
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/documented.sh $<TARGET_FILE:sulcus>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
