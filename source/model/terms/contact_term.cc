@@ -237,8 +237,9 @@ namespace sulcus
     const double kA = k * surface.tributary_measure(s);
     // The unknown is the slave's coordinate normal to the plane.
     const AD2 x(1, 0, AD1(1, 0, surface.position(s)[plane->axis]));
-    const AD2 e = kA * internal::contact::penalty_potential<AD2>(
-                         delta - side * (x - plane->position), onset * delta);
+    const AD2 e = kA
+                  * internal::contact::penalty_potential<AD2>(
+                    delta - side * (x - plane->position), onset * delta);
     add_differentiated(
       e, {surface.dof(s, plane->axis)}, with_matrix, add, energy);
   }

@@ -259,7 +259,10 @@ namespace sulcus
           for (unsigned int j = 0; j < n; ++j)
             matrix(i, j) = e.dx(i).dx(j);
       }
-      add_condensed(std::move(dofs), std::move(matrix), std::move(residual), add);
+      add_condensed(std::move(dofs),
+                    std::move(matrix),
+                    std::move(residual),
+                    add);
     }
 
     /** DoFs of the pair (slave, then the face's vertices). */
