@@ -147,7 +147,9 @@ namespace sulcus
 
 
   LandmarkCurves
-  read_landmark_file(const std::string &file, const unsigned int n_vertices)
+  read_landmark_file(const std::string &file,
+                     const unsigned int n_vertices,
+                     const unsigned int base)
   {
     std::ifstream in(file);
     if (!in)
@@ -169,15 +171,19 @@ namespace sulcus
           throw InputError(file,
                            number,
                            "'" + word + "' is not a vertex number");
-        if (index < 0 || index >= long(n_vertices))
+        if (index < long(base) || index >= long(n_vertices + base))
           throw InputError(file,
                            number,
                            "vertex " + word
-                             + " does not exist (the surface "
-                               "has "
+                             + " does not exist (the surface has "
                              + std::to_string(n_vertices)
-                             + " vertices, numbered from 0)");
-        curve.push_back(index);
+                             + " vertices, numbered from "
+                             + std::to_string(base)
+                             + (base == 0 ? "; --landmark-base 1 reads files "
+                                            "numbered from 1"
+                                          : "")
+                             + ")");
+        curve.push_back(index - base);
       }
       if (!curve.empty())
         curves.push_back(curve);

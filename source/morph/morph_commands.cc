@@ -183,11 +183,18 @@ namespace sulcus
         depth_mean += d;
       depth_mean /= g.sulcal_depth.size();
 
+      const CurvatureIndices indices
+        = curvature_indices(s.curvature.k1,
+                            s.curvature.k2,
+                            s.mesh->vertex_areas());
+
       JsonObject j = mesh_summary(*s.mesh);
       j.add("area", g.area)
         .add("volume", g.volume)
         .add("hull_area", g.hull_area)
         .add("gyrification_index", g.gyrification_index)
+        .add("folding_index", indices.folding_index)
+        .add("intrinsic_curvature_index", indices.intrinsic_curvature_index)
         .add("sulcal_depth_mean", depth_mean)
         .add("sulcal_depth_max",
              *std::max_element(g.sulcal_depth.begin(), g.sulcal_depth.end()))
@@ -469,6 +476,8 @@ namespace sulcus
            "    [--interpolation barycentric|nearest] [--null-samples N] "
            "[--out OUT.vtu] [--png PIC.png]\n"
            "  perturb IN --out OUT [--smooth N] [--noise A] [--seed S]\n"
+           "  convert IN --out OUT [--data FILE[,FILE...]]   (per-vertex "
+           "data: FreeSurfer curv, GIfTI)\n"
            "  accuracy sphere|ellipsoid|torus|cylinder [--mesh "
            "regular|jittered|marching] [--levels 0,1,2]\n"
            "  sample sphere|ellipsoid|torus|cylinder --out OUT [--mesh KIND] "
@@ -478,7 +487,10 @@ namespace sulcus
            "  --clip none|sigma:K|percentile:P (sigma:1), --weight "
            "vertex|area, --repair,\n"
            "  --min-component F (0.05), --keep-orientation, --json, --timings\n"
-           "IN: .off .ply .stl .obj .vtk .vtu; see doc/morphometry.md\n";
+           "IN: .off .ply .stl .obj .vtk .vtu .gii, FreeSurfer surfaces "
+           "(lh.pial, ...); OUT also .curv\n"
+           "  and .pial|.white|.inflated|.sphere|.orig|.smoothwm; see "
+           "doc/morphometry.md\n";
   }
 
 
@@ -496,7 +508,8 @@ namespace sulcus
                            {"hemisphere", hemisphere_command},
                            {"diskmap", diskmap_command},
                            {"similarity", similarity_command},
-                           {"perturb", perturb_command}};
+                           {"perturb", perturb_command},
+                           {"convert", convert_command}};
     const auto it       = commands.find(args.at(0));
     if (it == commands.end())
       throw InputError("<command line>",
@@ -504,7 +517,7 @@ namespace sulcus
                        "unknown subcommand '" + args[0]
                          + "' (known: curvature, histogram, stats, "
                            "hemisphere, diskmap, similarity, accuracy, "
-                           "sample, perturb)");
+                           "sample, perturb, convert)");
     return it->second(std::vector<std::string>(args.begin() + 1, args.end()));
   }
 } // namespace sulcus

@@ -150,6 +150,7 @@ namespace sulcus
                          disk_flags(),
                          disk_options({"--landmarks-a",
                                        "--landmarks-b",
+                                       "--landmark-base",
                                        "--pin-spacing",
                                        "--qc-iterations",
                                        "--qc-smoothing",
@@ -165,7 +166,8 @@ namespace sulcus
                                        "--png"}));
     cl.expect_positional(2,
                          "sulcus-morph similarity A B [--landmarks-a FA "
-                         "--landmarks-b FB] [--field SI|Hrescaled] "
+                         "--landmarks-b FB [--landmark-base 0|1]] [--field "
+                         "SI|Hrescaled] "
                          "[--mirror-b x|y|z] [--interpolation "
                          "barycentric|nearest]");
     const std::string field = cl.value("--field", "SI");
@@ -196,16 +198,20 @@ namespace sulcus
     double         landmark_error = 0;
     if (cl.has("--landmarks-a"))
     {
-      double shift_a = 0, shift_b = 0;
+      // Files from MATLAB number vertices from 1 (the paper's do).
+      const unsigned int base    = cl.integer("--landmark-base", 0, 0, 1);
+      double             shift_a = 0, shift_b = 0;
       curves_a
         = locate_landmarks(read_landmark_file(cl.value("--landmarks-a", ""),
-                                              a.prepared.file_points.size()),
+                                              a.prepared.file_points.size(),
+                                              base),
                            a.prepared.file_points,
                            mesh_a,
                            shift_a);
       curves_b
         = locate_landmarks(read_landmark_file(cl.value("--landmarks-b", ""),
-                                              b.prepared.file_points.size()),
+                                              b.prepared.file_points.size(),
+                                              base),
                            b.prepared.file_points,
                            mesh_b,
                            shift_b);

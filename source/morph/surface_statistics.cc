@@ -211,6 +211,27 @@ namespace sulcus
 
 
 
+  CurvatureIndices
+  curvature_indices(const std::vector<double> &k1,
+                    const std::vector<double> &k2,
+                    const std::vector<double> &vertex_areas)
+  {
+    CurvatureIndices c;
+    for (std::size_t v = 0; v < vertex_areas.size(); ++v)
+    {
+      const double a = std::max(std::abs(k1[v]), std::abs(k2[v]));
+      const double b = std::min(std::abs(k1[v]), std::abs(k2[v]));
+      c.folding_index += a * (a - b) * vertex_areas[v];
+      c.intrinsic_curvature_index
+        += std::max(k1[v] * k2[v], 0.) * vertex_areas[v];
+    }
+    c.folding_index /= 4 * M_PI;
+    c.intrinsic_curvature_index /= 4 * M_PI;
+    return c;
+  }
+
+
+
   GlobalMeasures
   global_measures(const TriangleMesh &mesh)
   {

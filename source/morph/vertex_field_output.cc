@@ -30,7 +30,7 @@ namespace sulcus
     std::ofstream
     open_for_writing(const std::string &filename)
     {
-      std::ofstream out(filename);
+      std::ofstream out(filename, std::ios::binary);
       if (!out)
         throw InputError(filename, 0, "cannot write this file");
       out << std::setprecision(9);
@@ -76,12 +76,39 @@ namespace sulcus
                       const VertexFields &fields,
                       const std::string  &filename)
   {
-    const std::string ext = extension(filename);
-    if (ext != ".vtu" && ext != ".ply" && ext != ".csv" && ext != ".off")
+    const std::string ext       = extension(filename);
+    const auto        ends_with = [&](const std::string &tail)
+    {
+      return filename.size() >= tail.size()
+             && filename.compare(filename.size() - tail.size(),
+                                 tail.size(),
+                                 tail)
+                  == 0;
+    };
+    static const std::string freesurfer[]
+      = {".pial", ".white", ".inflated", ".sphere", ".orig", ".smoothwm"};
+    const bool is_freesurfer
+      = std::find(std::begin(freesurfer), std::end(freesurfer), ext)
+        != std::end(freesurfer);
+    if (ext != ".vtu" && ext != ".ply" && ext != ".csv" && ext != ".off"
+        && ext != ".gii" && ext != ".curv" && !is_freesurfer)
       throw InputError(filename,
                        0,
                        "unknown output format '" + ext
-                         + "' (known: .vtu .ply .csv .off)");
+                         + "' (known: .vtu .ply .csv .off .gii .curv, and "
+                           "FreeSurfer surfaces .pial .white .inflated "
+                           ".sphere .orig .smoothwm)");
+    if (ext == ".curv")
+    {
+      // One curv file per field: STEM.FIELD.curv.
+      const std::string stem = filename.substr(0, filename.size() - 5);
+      for (const auto &[name, values] : fields.scalars)
+      {
+        std::ofstream out = open_for_writing(stem + "." + name + ".curv");
+        write_freesurfer_curv(out, *values, mesh.n_faces());
+      }
+      return;
+    }
     std::ofstream out = open_for_writing(filename);
     if (ext == ".vtu")
     {
@@ -99,6 +126,18 @@ namespace sulcus
                 fields);
     else if (ext == ".off")
       write_off(mesh, out); // geometry only
+    else if (ext == ".gii")
+    {
+      // Workbench's conventions: .surf.gii the surface only, .shape.gii
+      // and .func.gii the data only; any other .gii both.
+      const bool data_only = ends_with(".shape.gii") || ends_with(".func.gii");
+      write_gifti(out,
+                  mesh.vertices(),
+                  data_only ? nullptr : &mesh.triangles(),
+                  ends_with(".surf.gii") ? VertexFields() : fields);
+    }
+    else if (is_freesurfer)
+      write_freesurfer_surface(out, mesh.vertices(), mesh.triangles());
     else
       write_csv(mesh, fields, out);
   }

@@ -65,6 +65,29 @@ namespace sulcus
     }
 
     /**
+     * Read @p filename whole and hand it to @p reader; raise the errors
+     * every format shares: an unreadable or empty file, one that ends early.
+     */
+    template <typename Reader>
+    auto
+    read_checked(const std::string &filename, Reader reader)
+    {
+      const std::string text = read_whole_file(filename);
+      if (text.empty())
+        fail(filename, 0, "the file is empty");
+      try
+      {
+        return reader(filename, text);
+      }
+      catch (const Truncated &t)
+      {
+        fail(filename, t.line, "unexpected end of file");
+      }
+    }
+
+
+
+    /**
      * Read @p filename with the reader its extension picks from @p readers;
      * @p kind ("surface", "volume mesh") names the format in messages. The
      * errors every format shares are raised here: no or an unknown
@@ -96,17 +119,54 @@ namespace sulcus
                           : "unknown " + kind + " format '" + ext + "'")
                + " (known: " + known + ")");
 
-      const std::string text = read_whole_file(filename);
-      if (text.empty())
-        fail(filename, 0, "the file is empty");
-      try
-      {
-        return reader(filename, text);
-      }
-      catch (const Truncated &t)
-      {
-        fail(filename, t.line, "unexpected end of file");
-      }
+      return read_checked(filename, reader);
+    }
+
+
+
+    /** Whether @p filename begins with the FreeSurfer triangle magic. */
+    bool
+    has_freesurfer_magic(const std::string &filename)
+    {
+      const std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(
+        std::fopen(filename.c_str(), "rb"), &std::fclose);
+      if (!f)
+        return false; // the reader by extension will say so
+      std::string head(3, '\0');
+      head.resize(std::fread(&head[0], 1, head.size(), f.get()));
+      return surface_readers::is_freesurfer_surface(head);
+    }
+
+
+
+    /** A GIfTI file that must hold a surface. */
+    SurfaceMesh
+    read_gifti_surface(const std::string &file, const std::string &text)
+    {
+      surface_readers::GiftiContent content
+        = surface_readers::read_gifti(file, text);
+      if (content.surface.vertices.empty())
+        fail(file,
+             0,
+             "the file has no surface (no NIFTI_INTENT_POINTSET and "
+             "NIFTI_INTENT_TRIANGLE DataArrays): per-vertex data files "
+             "(.shape.gii, .func.gii) go with a surface, not instead of it");
+      return std::move(content.surface);
+    }
+
+
+
+    /** lh.sulc: "sulc"; out.SI.curv: "SI"; thickness: "thickness". */
+    std::string
+    curv_field_name(const std::string &filename)
+    {
+      std::string name = filename.substr(filename.find_last_of('/') + 1);
+      if (extension(name) == ".curv" && name.size() > 5)
+        name.resize(name.size() - 5);
+      const std::size_t dot = name.find_last_of('.');
+      return dot == std::string::npos || dot + 1 == name.size()
+               ? name
+               : name.substr(dot + 1);
     }
   } // namespace
 
@@ -115,6 +175,10 @@ namespace sulcus
   SurfaceMesh
   read_surface(const std::string &filename)
   {
+    // FreeSurfer names its surfaces lh.pial, rh.white, ...: the magic
+    // number, not the name, says what they are.
+    if (has_freesurfer_magic(filename))
+      return read_checked(filename, &surface_readers::read_freesurfer_surface);
     using Reader = SurfaceMesh (*)(const std::string &, const std::string &);
     static const std::pair<const char *, Reader> readers[]
       = {{".off", &surface_readers::read_off},
@@ -122,8 +186,37 @@ namespace sulcus
          {".stl", &surface_readers::read_stl},
          {".obj", &surface_readers::read_obj},
          {".vtk", &surface_readers::read_vtk},
-         {".vtu", &surface_readers::read_vtu}};
+         {".vtu", &surface_readers::read_vtu},
+         {".gii", &read_gifti_surface},
+         // Without the magic number: read_freesurfer_surface() says so.
+         {".pial", &surface_readers::read_freesurfer_surface},
+         {".white", &surface_readers::read_freesurfer_surface},
+         {".inflated", &surface_readers::read_freesurfer_surface},
+         {".sphere", &surface_readers::read_freesurfer_surface},
+         {".orig", &surface_readers::read_freesurfer_surface},
+         {".smoothwm", &surface_readers::read_freesurfer_surface}};
     return read_by_extension(filename, readers, "surface");
+  }
+
+
+
+  VertexScalars
+  read_vertex_data(const std::string &filename)
+  {
+    if (extension(filename) == ".gii")
+    {
+      surface_readers::GiftiContent content
+        = read_checked(filename, &surface_readers::read_gifti);
+      if (content.fields.empty())
+        fail(filename,
+             0,
+             "the file has no per-vertex data (only a point set and "
+             "triangles)");
+      return std::move(content.fields);
+    }
+    std::vector<double> values
+      = read_checked(filename, &surface_readers::read_freesurfer_curv);
+    return {{curv_field_name(filename), std::move(values)}};
   }
 
 

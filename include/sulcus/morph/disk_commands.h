@@ -15,6 +15,10 @@ namespace sulcus
   similarity_command(const std::vector<std::string> &args);
 
   /** sulcus-morph perturb: smoothed or noisy copies for robustness tests. */
+  /** sulcus-morph convert: a surface and its per-vertex data, reformatted. */
+  int
+  convert_command(const std::vector<std::string> &args);
+
   int
   perturb_command(const std::vector<std::string> &args);
 } // namespace sulcus

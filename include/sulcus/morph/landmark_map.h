@@ -17,14 +17,17 @@ namespace sulcus
 
   /**
    * Reads a landmark file: one curve per line, the vertex numbers of the
-   * surface file (0-based, in the file's vertex order) separated by blanks
-   * or commas; '#' starts a comment and blank lines are skipped. Throws
-   * InputError with FILE:LINE for a number that is not a vertex of a
-   * surface of @p n_vertices vertices, for text that is not a number, and
-   * for a file without curves.
+   * surface file (in the file's vertex order, the first numbered
+   * @p base: 0, or 1 for files from MATLAB such as the paper's) separated
+   * by blanks or commas; '#' starts a comment and blank lines are skipped.
+   * The curves returned are 0-based. Throws InputError with FILE:LINE for
+   * a number that is not a vertex of a surface of @p n_vertices vertices,
+   * for text that is not a number, and for a file without curves.
    */
   LandmarkCurves
-  read_landmark_file(const std::string &file, unsigned int n_vertices);
+  read_landmark_file(const std::string &file,
+                     unsigned int       n_vertices,
+                     unsigned int       base = 0);
 
   /**
    * The vertices of @p mesh at the positions @p points[i] of the file's

@@ -99,6 +99,26 @@ namespace sulcus
                         const std::vector<double> &weights,
                         double                     saddle_band);
 
+  /**
+   * The folding index FI = 1/(4π) Σ_v |κ_a| (|κ_a| - |κ_b|) A_v and the
+   * intrinsic curvature index ICI = 1/(4π) Σ_v max(κ1 κ2, 0) A_v of Van
+   * Essen and Drury (1997), as FreeSurfer's mris_curvature_stats reports
+   * them: κ_a is the principal curvature of larger magnitude, A_v the
+   * vertex area. Both are dimensionless: a sphere of any radius has FI = 0
+   * and ICI = 1; a cylinder of length L and radius R has FI = L / (2R) and
+   * ICI = 0; a torus of radii R > r has FI = π R / r - 2 and ICI = 1 (its
+   * outer half maps onto the sphere once).
+   */
+  struct CurvatureIndices
+  {
+    double folding_index = 0, intrinsic_curvature_index = 0;
+  };
+
+  CurvatureIndices
+  curvature_indices(const std::vector<double> &k1,
+                    const std::vector<double> &k2,
+                    const std::vector<double> &vertex_areas);
+
   /** The @p q-quantile (0..1) of @p values (copy sorted internally). */
   double
   quantile(std::vector<double> values, double q);

@@ -19,7 +19,11 @@ namespace sulcus
    * Writes @p mesh with @p fields, the format chosen by the extension:
    * .vtu (ParaView, point data), .ply (ASCII, scalars as float vertex
    * properties), .csv (one row per vertex, columns x, y, z and the
-   * scalars, in the input file's vertex order) or .off (geometry only). Throws
+   * scalars, in the input file's vertex order), .off (geometry only),
+   * .gii (GIfTI: .surf.gii the surface, .shape.gii and .func.gii the
+   * scalars, any other .gii both), .curv (FreeSurfer: one curv file
+   * STEM.FIELD.curv per scalar) or a FreeSurfer surface name (.pial,
+   * .white, .inflated, .sphere, .orig, .smoothwm; geometry only). Throws
    * InputError naming the file if it cannot be written.
    */
   void

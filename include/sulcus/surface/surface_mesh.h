@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sulcus
@@ -26,7 +27,9 @@ namespace sulcus
    * (case-insensitive): .off, .ply (ASCII, binary little and big endian),
    * .stl (ASCII and binary), .obj, .vtk (legacy ASCII POLYDATA or
    * UNSTRUCTURED_GRID), .vtu (ASCII or base64 inline data, zlib-compressed
-   * or not).
+   * or not), .gii (GIfTI: ASCII, base64 or gzipped base64 arrays), and
+   * FreeSurfer binary triangle surfaces (lh.pial, lh.white, ...), which are
+   * recognised by their magic number whatever the file is called.
    *
    * Every defect the reader can see is an InputError with the file and the
    * line (ASCII formats) or the entity (binary formats): a missing or
@@ -38,6 +41,24 @@ namespace sulcus
    */
   SurfaceMesh
   read_surface(const std::string &filename);
+
+  /** Named per-vertex scalars, in the vertex order of their surface. */
+  using VertexScalars
+    = std::vector<std::pair<std::string, std::vector<double>>>;
+
+  /**
+   * Read per-vertex data: a FreeSurfer curv file (lh.curv, lh.sulc,
+   * lh.thickness, any name; told by its magic number), whose field is
+   * named after the last dot-separated part of the file name before an
+   * optional .curv (lh.sulc: "sulc"; out.SI.curv: "SI"), or a GIfTI file
+   * (.gii, e.g. .shape.gii, .func.gii), one field per DataArray that is
+   * neither a point set nor triangles, named by its "Name" metadata (else
+   * its intent and number). Defects are InputErrors naming the file and
+   * the line or entity, as for read_surface(); a file without per-vertex
+   * data is one.
+   */
+  VertexScalars
+  read_vertex_data(const std::string &filename);
 } // namespace sulcus
 
 #endif

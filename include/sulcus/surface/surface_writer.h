@@ -48,6 +48,38 @@ namespace sulcus
             const PointData                                &data = PointData());
 
   /**
+   * A GIfTI file (gzipped base64, little-endian float32 and int32, as
+   * FreeSurfer and Connectome Workbench write them): the point set and
+   * triangles unless @p triangles is null, then one NIFTI_INTENT_SHAPE
+   * array per scalar of @p data, named in its metadata. Vectors are not
+   * written (GIfTI tools expect one value per vertex).
+   */
+  void
+  write_gifti(std::ostream                                   &out,
+              const std::vector<dealii::Point<3>>            &points,
+              const std::vector<std::array<unsigned int, 3>> *triangles,
+              const PointData                                &data);
+
+  /**
+   * A FreeSurfer binary triangle surface (big-endian, float32
+   * coordinates), as lh.pial or lh.white are.
+   */
+  void
+  write_freesurfer_surface(
+    std::ostream                                   &out,
+    const std::vector<dealii::Point<3>>            &points,
+    const std::vector<std::array<unsigned int, 3>> &triangles);
+
+  /**
+   * A FreeSurfer curv file (current format: magic 0xFFFFFF, big-endian
+   * float32 values) of a surface with @p n_faces faces.
+   */
+  void
+  write_freesurfer_curv(std::ostream              &out,
+                        const std::vector<double> &values,
+                        std::size_t                n_faces);
+
+  /**
    * Writes @p data to STEM.dat and runs gnuplot on the script that
    * @p script makes from that file's name; removes both files afterwards.
    * Returns false if gnuplot is not installed or fails. STEM must not

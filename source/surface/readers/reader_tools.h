@@ -45,6 +45,31 @@ namespace sulcus
     SurfaceMesh
     read_vtu(const std::string &file, const std::string &text);
 
+    /** Whether @p text begins with FreeSurfer's triangle-surface magic. */
+    bool
+    is_freesurfer_surface(const std::string &text);
+
+    /** A FreeSurfer binary triangle surface (big-endian). */
+    SurfaceMesh
+    read_freesurfer_surface(const std::string &file, const std::string &text);
+
+    /** The values of a FreeSurfer curv file (current format, 0xFFFFFF). */
+    std::vector<double>
+    read_freesurfer_curv(const std::string &file, const std::string &text);
+
+    /** What a GIfTI file holds: a surface, per-vertex data, or both. */
+    struct GiftiContent
+    {
+      /** Empty if the file has no point set and triangles. */
+      SurfaceMesh                                              surface;
+      std::vector<std::pair<std::string, std::vector<double>>> fields;
+      /** The line of each field's DataArray, for messages. */
+      std::vector<unsigned int> field_lines;
+    };
+
+    GiftiContent
+    read_gifti(const std::string &file, const std::string &text);
+
     /**
      * The points, cells and cell types of a VTU file (ASCII, base64 or
      * zlib-compressed inline data), checked for consistency; read_vtu()

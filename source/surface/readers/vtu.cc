@@ -3,6 +3,7 @@
 // not.
 
 #include "reader_tools.h"
+#include "xml_tools.h"
 
 #include <zlib.h>
 
@@ -32,108 +33,6 @@ namespace sulcus
              {"Float32", Scalar::float32},
              {"Float64", Scalar::float64}};
         return find_scalar(table, name, type);
-      }
-
-
-
-      unsigned int
-      line_of(const std::string &text, const std::size_t position)
-      {
-        const std::size_t end = std::min(position, text.size());
-        return 1
-               + static_cast<unsigned int>(
-                 std::count(text.begin(), text.begin() + end, '\n'));
-      }
-
-
-
-      /** An XML start tag; only as much XML as VTK writes. */
-      struct XmlTag
-      {
-        std::size_t                        begin   = std::string::npos; ///< '<'
-        std::size_t                        content = 0; ///< after '>'
-        bool                               self_closing = false;
-        std::map<std::string, std::string> attributes;
-
-        bool
-        found() const
-        {
-          return begin != std::string::npos;
-        }
-
-        std::string
-        attribute(const std::string &name,
-                  const std::string &fallback = "") const
-        {
-          const auto a = attributes.find(name);
-          return a == attributes.end() ? fallback : a->second;
-        }
-      };
-
-
-
-      /** The first tag <@p name ...> in [@p from, @p to), not found if none. */
-      XmlTag
-      find_tag(const std::string &file,
-               const std::string &text,
-               const std::string &name,
-               const std::size_t  from,
-               const std::size_t  to = std::string::npos)
-      {
-        XmlTag      tag;
-        std::size_t p = from;
-        for (;;)
-        {
-          p = text.find("<" + name, p);
-          if (p == std::string::npos || p >= to)
-            return tag;
-          const std::size_t after = p + 1 + name.size();
-          if (after < text.size()
-              && (std::isspace(static_cast<unsigned char>(text[after]))
-                  || text[after] == '>' || text[after] == '/'))
-            break;
-          p = after;
-        }
-
-        tag.begin         = p;
-        std::size_t i     = p + 1 + name.size();
-        const auto  error = [&]()
-        { fail(file, line_of(text, p), "malformed XML tag <" + name + ">"); };
-        for (;;)
-        {
-          while (i < text.size()
-                 && std::isspace(static_cast<unsigned char>(text[i])))
-            ++i;
-          if (i >= text.size())
-            error();
-          if (text[i] == '>' || text.compare(i, 2, "/>") == 0)
-          {
-            tag.self_closing = text[i] == '/';
-            tag.content      = i + (tag.self_closing ? 2 : 1);
-            return tag;
-          }
-          const std::size_t name_begin = i;
-          while (i < text.size() && text[i] != '=' && text[i] != '>'
-                 && !std::isspace(static_cast<unsigned char>(text[i])))
-            ++i;
-          const std::string attribute = text.substr(name_begin, i - name_begin);
-          while (i < text.size()
-                 && std::isspace(static_cast<unsigned char>(text[i])))
-            ++i;
-          if (i >= text.size() || text[i] != '=')
-            error();
-          ++i;
-          while (i < text.size()
-                 && std::isspace(static_cast<unsigned char>(text[i])))
-            ++i;
-          if (i >= text.size() || (text[i] != '"' && text[i] != '\''))
-            error();
-          const std::size_t close = text.find(text[i], i + 1);
-          if (close == std::string::npos)
-            error();
-          tag.attributes[attribute] = text.substr(i + 1, close - i - 1);
-          i                         = close + 1;
-        }
       }
 
 
@@ -183,58 +82,6 @@ namespace sulcus
                "compressor '" + compressor
                  + "' is not supported (only vtkZLibDataCompressor)");
         return e;
-      }
-
-
-
-      /**
-       * Decode base64, skipping whitespace. Padding ('=') ends a stream and
-       * the next character starts a new one: VTK writes the header of a
-       * binary DataArray and its data as separate base64 streams one after
-       * the other (deal.II and ParaView do), or as one; read this way, both
-       * give the same bytes. Returns false on a character that is not base64.
-       */
-      bool
-      decode_base64(const char *begin, const char *end, std::string &bytes)
-      {
-        static const std::array<signed char, 256> table = []()
-        {
-          std::array<signed char, 256> t{};
-          t.fill(-1);
-          const char *alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrs"
-                                 "tuvwxyz0123456789+/";
-          for (int i = 0; i < 64; ++i)
-            t[static_cast<unsigned char>(alphabet[i])]
-              = static_cast<signed char>(i);
-          return t;
-        }();
-
-        bytes.clear();
-        bytes.reserve((end - begin) / 4 * 3 + 3);
-        std::uint32_t buffer = 0;
-        int           bits   = 0;
-        for (const char *p = begin; p < end; ++p)
-        {
-          const unsigned char c = static_cast<unsigned char>(*p);
-          if (std::isspace(c))
-            continue;
-          if (c == '=')
-          {
-            buffer = 0;
-            bits   = 0;
-            continue;
-          }
-          if (table[c] < 0)
-            return false;
-          buffer = (buffer << 6) | static_cast<std::uint32_t>(table[c]);
-          bits += 6;
-          if (bits >= 8)
-          {
-            bits -= 8;
-            bytes.push_back(static_cast<char>((buffer >> bits) & 0xFF));
-          }
-        }
-        return true;
       }
 
 
@@ -371,13 +218,7 @@ namespace sulcus
                what + " must have an integer type, not "
                  + tag.attribute("type"));
 
-        std::size_t end = tag.content;
-        if (!tag.self_closing)
-        {
-          end = text.find("</DataArray>", tag.content);
-          if (end == std::string::npos)
-            fail(file, line, what + " has no </DataArray>");
-        }
+        const std::size_t end = element_end(file, text, "DataArray", tag);
 
         std::vector<T>    values;
         const std::string format = tag.attribute("format", "ascii");
@@ -441,27 +282,6 @@ namespace sulcus
 
 
 
-      std::size_t
-      count_attribute(const std::string &file,
-                      const std::string &text,
-                      const XmlTag      &tag,
-                      const char        *name)
-      {
-        const std::string value = tag.attribute(name);
-        std::size_t       n     = 0;
-        const auto        r
-          = std::from_chars(value.data(), value.data() + value.size(), n);
-        if (value.empty() || r.ec != std::errc()
-            || r.ptr != value.data() + value.size())
-          fail(file,
-               line_of(text, tag.begin),
-               std::string("<Piece> needs a non-negative integer ") + name
-                 + ", found '" + value + "'");
-        return n;
-      }
-
-
-
       /** The tag <@p name> inside [from, to), which must be there. */
       XmlTag
       require_tag(const std::string &file,
@@ -512,9 +332,9 @@ namespace sulcus
              line_of(text, second_piece.begin),
              "more than one <Piece> is not supported");
       const std::size_t n_points
-        = count_attribute(file, text, piece, "NumberOfPoints");
+        = count_attribute(file, text, piece, "NumberOfPoints", "<Piece>");
       const std::size_t n_cells
-        = count_attribute(file, text, piece, "NumberOfCells");
+        = count_attribute(file, text, piece, "NumberOfCells", "<Piece>");
       const std::size_t piece_end = text.find("</Piece>", piece.content);
 
       // Points
