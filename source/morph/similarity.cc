@@ -207,32 +207,51 @@ namespace sulcus
 
 
 
-  SimilarityIndices
-  null_baseline(const PlanarLocator       &locator,
-                const Triangles           &faces,
-                const std::vector<double> &field_b,
-                const std::vector<double> &field_a,
-                const PlanarMap           &at,
-                const Interpolation        interpolation,
-                const unsigned int         samples,
-                const unsigned int         seed)
+  std::vector<SimilarityIndices>
+  null_samples(const PlanarLocator       &locator,
+               const Triangles           &faces,
+               const std::vector<double> &field_b,
+               const std::vector<double> &field_a,
+               const PlanarMap           &at,
+               const Interpolation        interpolation,
+               const unsigned int         samples,
+               const unsigned int         seed)
   {
     std::mt19937                           random(seed);
     std::uniform_real_distribution<double> angle(0, 2 * M_PI);
-    SimilarityIndices                      mean;
+    std::vector<SimilarityIndices>         null;
     PlanarMap                              moved(at.size());
     for (unsigned int k = 0; k < samples; ++k)
     {
       const Complex turn = std::polar(1., angle(random));
       for (std::size_t v = 0; v < at.size(); ++v)
         moved[v] = turn * (k % 2 ? std::conj(at[v]) : at[v]);
-      const auto s = similarity_indices(
+      null.push_back(similarity_indices(
         field_a,
-        interpolate_field(locator, faces, field_b, moved, interpolation));
-      mean.p1 += s.p1 / samples;
-      mean.p2 += s.p2 / samples;
-      mean.pinf += s.pinf / samples;
+        interpolate_field(locator, faces, field_b, moved, interpolation)));
     }
-    return mean;
+    return null;
+  }
+
+
+
+  Significance
+  significance(const double value, const std::vector<double> &null)
+  {
+    Significance s;
+    const double n = null.size();
+    for (const double x : null)
+      s.mean += x / n;
+    double above = 0;
+    for (const double x : null)
+    {
+      s.sd += (x - s.mean) * (x - s.mean) / std::max(n - 1, 1.);
+      above += x >= value ? 1 : 0;
+    }
+    s.sd      = std::sqrt(s.sd);
+    s.z       = s.sd > 0 ? (value - s.mean) / s.sd : 0;
+    s.excess  = s.mean < 1 ? (value - s.mean) / (1 - s.mean) : 0;
+    s.p_value = (1 + above) / (1 + n);
+    return s;
   }
 } // namespace sulcus

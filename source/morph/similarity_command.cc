@@ -282,9 +282,29 @@ namespace sulcus
     const auto         &ib = field_values(b.analysed, field);
     const auto          pulled
       = interpolate_field(locator, mesh_b.triangles(), ib, za, interpolation);
-    const SimilarityIndices s    = similarity_indices(ia, pulled);
-    const SimilarityIndices null = null_baseline(
+    const SimilarityIndices              s     = similarity_indices(ia, pulled);
+    const std::vector<SimilarityIndices> spins = null_samples(
       locator, mesh_b.triangles(), ib, ia, za, interpolation, samples, seed);
+    // The spin test of each index: its null distribution and where s is.
+    SimilarityIndices null;
+    JsonObject        spin_test;
+    for (const auto &[name, member] :
+         {std::pair{"p1", &SimilarityIndices::p1},
+          std::pair{"p2", &SimilarityIndices::p2},
+          std::pair{"pinf", &SimilarityIndices::pinf}})
+    {
+      std::vector<double> values;
+      for (const auto &spin : spins)
+        values.push_back(spin.*member);
+      const Significance t = significance(s.*member, values);
+      null.*member         = t.mean;
+      JsonObject entry;
+      entry.add("null_sd", t.sd)
+        .add("z", t.z)
+        .add("excess", t.excess)
+        .add("p_value", t.p_value);
+      spin_test.add(std::string("s_") + name, entry);
+    }
 
     std::vector<double> difference(ia.size());
     for (std::size_t v = 0; v < ia.size(); ++v)
@@ -313,6 +333,7 @@ namespace sulcus
       .add("null_p2", null.p2)
       .add("null_pinf", null.pinf)
       .add("null_samples", samples)
+      .add("spin_test", spin_test)
       .add("landmark_error", landmark_error)
       .add("registration", registration)
       .add("disk_a", distortion_summary(a.map, a.distortion))

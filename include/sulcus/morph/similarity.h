@@ -72,19 +72,37 @@ namespace sulcus
                      const std::vector<double> &b);
 
   /**
-   * The same indices with the second map turned by random rotations, half
-   * of them also reflected (z -> conj z), averaged over @p samples: what
-   * two unrelated fields with the same distributions score.
+   * The spin test's null distribution: the same indices with the second
+   * map turned by random rotations of the disk, half of them also
+   * reflected (z -> conj z), one entry per sample: what two fields with
+   * the same distributions and the same spatial autocorrelation, but no
+   * correspondence, score (Alexander-Bloch et al. 2018 on the sphere).
    */
-  SimilarityIndices
-  null_baseline(const PlanarLocator       &locator,
-                const Triangles           &faces,
-                const std::vector<double> &field_b,
-                const std::vector<double> &field_a,
-                const PlanarMap           &at,
-                Interpolation              interpolation,
-                unsigned int               samples,
-                unsigned int               seed);
+  std::vector<SimilarityIndices>
+  null_samples(const PlanarLocator       &locator,
+               const Triangles           &faces,
+               const std::vector<double> &field_b,
+               const std::vector<double> &field_a,
+               const PlanarMap           &at,
+               Interpolation              interpolation,
+               unsigned int               samples,
+               unsigned int               seed);
+
+  /**
+   * How far an index s stands above its null distribution: the null mean
+   * and standard deviation, z = (s - mean) / sd, the excess over chance
+   * (s - mean) / (1 - mean) (0 at chance, 1 for identical fields) and the
+   * one-sided empirical p-value (1 + #{null >= s}) / (1 + N), whose
+   * smallest value is 1 / (1 + N).
+   */
+  struct Significance
+  {
+    double mean = 0, sd = 0, z = 0, excess = 0, p_value = 1;
+  };
+
+  Significance
+  significance(double value, const std::vector<double> &null);
+
 } // namespace sulcus
 
 #endif
