@@ -202,6 +202,17 @@ namespace sulcus
     s.p1           = 1 - sum1 / (2 * m);
     s.p2           = 1 - std::sqrt(sum2) / (2 * std::sqrt(m));
     s.pinf         = 1 - worst / 2;
+    double mean_a = 0, mean_b = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      mean_a += a[k] / m, mean_b += b[k] / m;
+    double ab = 0, aa = 0, bb = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+      ab += (a[k] - mean_a) * (b[k] - mean_b);
+      aa += (a[k] - mean_a) * (a[k] - mean_a);
+      bb += (b[k] - mean_b) * (b[k] - mean_b);
+    }
+    s.r = aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
     return s;
   }
 

@@ -291,7 +291,8 @@ namespace sulcus
     for (const auto &[name, member] :
          {std::pair{"p1", &SimilarityIndices::p1},
           std::pair{"p2", &SimilarityIndices::p2},
-          std::pair{"pinf", &SimilarityIndices::pinf}})
+          std::pair{"pinf", &SimilarityIndices::pinf},
+          std::pair{"r", &SimilarityIndices::r}})
     {
       std::vector<double> values;
       for (const auto &spin : spins)
@@ -303,7 +304,8 @@ namespace sulcus
         .add("z", t.z)
         .add("excess", t.excess)
         .add("p_value", t.p_value);
-      spin_test.add(std::string("s_") + name, entry);
+      spin_test.add(name == std::string("r") ? "r" : std::string("s_") + name,
+                    entry);
     }
 
     std::vector<double> difference(ia.size());
@@ -329,6 +331,8 @@ namespace sulcus
       .add("s_p1", s.p1)
       .add("s_p2", s.p2)
       .add("s_pinf", s.pinf)
+      .add("r", s.r)
+      .add("null_r", null.r)
       .add("null_p1", null.p1)
       .add("null_p2", null.p2)
       .add("null_pinf", null.pinf)

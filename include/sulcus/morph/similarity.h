@@ -60,10 +60,15 @@ namespace sulcus
                     const PlanarMap           &at,
                     Interpolation              interpolation);
 
-  /** s_p = 1 - ||a - b||_p / (2 m^(1/p)) for p = 1, 2 and infinity. */
+  /**
+   * s_p = 1 - ||a - b||_p / (2 m^(1/p)) for p = 1, 2 and infinity, and the
+   * Pearson correlation r of a and b. The s_p of two fields in [-1, 1] are
+   * high by chance when both are bimodal; r is 0 for unrelated fields
+   * whatever their distributions, so it discriminates where s_p cannot.
+   */
   struct SimilarityIndices
   {
-    double p1 = 0, p2 = 0, pinf = 0;
+    double p1 = 0, p2 = 0, pinf = 0, r = 0;
   };
 
   /** Eq. (4) of Yin et al. for fields with values in [-1, 1]. */
