@@ -5,7 +5,8 @@
  *   sulcus-morph SUBCOMMAND ARGS... [--json]
  *
  * Exit codes: 0 done, 2 bad input (one line "sulcus-morph: error: ..."),
- * 1 internal error.
+ * 3 a disk map that folds triangles over (diskmap, similarity: written,
+ * but not a result), 1 internal error.
  */
 
 #include <sulcus/base/input_error.h>

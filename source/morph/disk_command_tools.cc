@@ -246,6 +246,21 @@ namespace sulcus
 
 
 
+    int
+    fold_exit_code(const std::string &file, const unsigned int flips)
+    {
+      if (flips == 0)
+        return 0;
+      std::cerr << "sulcus-morph: error: " << file << ": the disk map folds "
+                << flips
+                << " triangles over even after untangling; try --map "
+                   "harmonic or tutte, or --repair"
+                << std::endl;
+      return 3;
+    }
+
+
+
     JsonObject
     distortion_summary(const DiskMap &map, const DiskDistortion &d)
     {

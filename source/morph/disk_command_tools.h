@@ -73,6 +73,15 @@ namespace sulcus
     distortion_summary(const DiskMap &map, const DiskDistortion &d);
 
     /**
+     * The exit code of a command whose disk maps of @p file fold @p flips
+     * triangles over in all: 0 if none, else 3 after one error line. A
+     * conformal parameterisation is a bijection; a map that still folds
+     * after the untangling is written (to look at) but is not a result.
+     */
+    int
+    fold_exit_code(const std::string &file, unsigned int flips);
+
+    /**
      * The disk map as a mesh file (positions in the disk, the surface's
      * position as a vector field) and as a PNG coloured by SI, with curves.
      */

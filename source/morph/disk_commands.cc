@@ -103,6 +103,6 @@ namespace sulcus
       j.add("planar_disk_mobius_residual", residual);
     add_timings(cl, m.analysed.seconds, j);
     report(cl, j);
-    return 0;
+    return fold_exit_code(file, m.distortion.flips);
   }
 } // namespace sulcus

@@ -195,7 +195,8 @@ namespace sulcus
     PlanarMap      za = a.map.z, zb = b.map.z;
     JsonObject     registration;
     LandmarkCurves curves_a, curves_b;
-    double         landmark_error = 0;
+    double         landmark_error     = 0;
+    unsigned int   registration_flips = 0;
     if (cl.has("--landmarks-a"))
     {
       // Files from MATLAB number vertices from 1 (the paper's do).
@@ -235,8 +236,9 @@ namespace sulcus
       PlanarMap          aligned;
       const Registration r
         = register_landmarks(mesh_a, za, targets, qc, aligned);
-      za             = r.z;
-      landmark_error = r.landmark_error;
+      za                 = r.z;
+      landmark_error     = r.landmark_error;
+      registration_flips = r.flips;
       registration.add("landmark_vertices", unsigned(targets.size()))
         .add("landmark_shift", std::max(shift_a, shift_b))
         .add("landmark_error_initial", r.landmark_error_initial)
@@ -349,6 +351,8 @@ namespace sulcus
       seconds[k + "_b"] = v;
     add_timings(cl, seconds, j);
     report(cl, j);
-    return 0;
+    return fold_exit_code(file_a + " and " + file_b,
+                          a.distortion.flips + b.distortion.flips
+                            + registration_flips);
   }
 } // namespace sulcus
