@@ -7,6 +7,7 @@
 #include <sulcus/morph/curvature_accuracy.h>
 #include <sulcus/morph/disk_commands.h>
 #include <sulcus/morph/disk_topology.h>
+#include <sulcus/morph/local_gyrification.h>
 #include <sulcus/morph/morph_commands.h>
 #include <sulcus/morph/surface_render.h>
 #include <sulcus/morph/surface_statistics.h>
@@ -20,6 +21,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 namespace sulcus
@@ -155,8 +157,12 @@ namespace sulcus
     int
     stats_command(const std::vector<std::string> &args)
     {
-      const CommandLine cl(args, surface_flags, surface_options);
-      cl.expect_positional(1, "sulcus-morph stats IN [--json]");
+      const CommandLine cl(args,
+                           surface_flags,
+                           with(surface_options, {"--lgi-radius", "--out"}));
+      cl.expect_positional(1,
+                           "sulcus-morph stats IN [--saddle-band B] "
+                           "[--lgi-radius R] [--out OUT] [--json]");
       AnalysedSurface s     = analyse(cl, cl.positional()[0]);
       auto            start = Clock::now();
       const double    band  = cl.number("--saddle-band", 0.125, 0, 0.5);
@@ -187,6 +193,31 @@ namespace sulcus
         = curvature_indices(s.curvature.k1,
                             s.curvature.k2,
                             s.mesh->vertex_areas());
+      // Schaer's 25 mm on an adult hemisphere about 170 mm long.
+      const auto              box  = s.mesh->bounding_box();
+      const double            size = std::max({box.second[0] - box.first[0],
+                                               box.second[1] - box.first[1],
+                                               box.second[2] - box.first[2]});
+      const LocalGyrification lgi  = local_gyrification(
+        *s.mesh, g.hull, cl.number("--lgi-radius", 0.15 * size, 1e-300, 1e300));
+      s.seconds["lgi"] = lgi.seconds;
+      if (cl.has("--out"))
+      {
+        VertexFields f;
+        f.scalars = {{"SI", &s.shape_index},
+                     {"H", &s.curvature.mean},
+                     {"H_rescaled", &s.rescaled},
+                     {"sulcal_depth", &g.sulcal_depth},
+                     {"LGI", &lgi.vertex}};
+        write_vertex_fields(*s.mesh, f, cl.value("--out", ""));
+      }
+      JsonObject lgi_summary;
+      lgi_summary.add("radius", lgi.radius)
+        .add("mean",
+             std::accumulate(lgi.vertex.begin(), lgi.vertex.end(), 0.)
+               / lgi.vertex.size())
+        .add("min", *std::min_element(lgi.vertex.begin(), lgi.vertex.end()))
+        .add("max", *std::max_element(lgi.vertex.begin(), lgi.vertex.end()));
 
       JsonObject j = mesh_summary(*s.mesh);
       j.add("area", g.area)
@@ -195,6 +226,7 @@ namespace sulcus
         .add("gyrification_index", g.gyrification_index)
         .add("folding_index", indices.folding_index)
         .add("intrinsic_curvature_index", indices.intrinsic_curvature_index)
+        .add("local_gyrification_index", lgi_summary)
         .add("sulcal_depth_mean", depth_mean)
         .add("sulcal_depth_max",
              *std::max_element(g.sulcal_depth.begin(), g.sulcal_depth.end()))
@@ -465,7 +497,7 @@ namespace sulcus
            "[--view -x|x|-y|y|-z|z]\n"
            "  histogram IN --field SI|H|Hrescaled|K|curvedness [--bins N] "
            "[--out hist.csv] [--png hist.png]\n"
-           "  stats IN [--saddle-band B]\n"
+           "  stats IN [--saddle-band B] [--lgi-radius R] [--out OUT]\n"
            "  hemisphere IN --side left|right [--axis x|y|z] [--plane "
            "auto|X] --out OUT [--no-normalise]\n"
            "  diskmap IN [--out OUT.vtu] [--png PIC.png] [--histograms "

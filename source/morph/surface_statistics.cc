@@ -247,6 +247,7 @@ namespace sulcus
     g.gyrification_index = (g.hull_area > 0) ? g.area / g.hull_area : 1.;
     g.sulcal_depth       = distance_to_hull(hull, mesh.vertices());
     g.depth_seconds      = seconds_since(start);
+    g.hull               = hull;
     return g;
   }
 } // namespace sulcus

@@ -203,19 +203,64 @@ namespace sulcus
 
 
 
+  namespace
+  {
+    using HullTriangles = std::vector<Kernel::Triangle_3>;
+    using HullPrimitive
+      = CGAL::AABB_triangle_primitive<Kernel, HullTriangles::const_iterator>;
+    using HullTreeType
+      = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, HullPrimitive>>;
+
+    /** The hull's triangles in CGAL form and an AABB tree over them. */
+    struct HullTree
+    {
+      explicit HullTree(
+        const std::vector<std::array<dealii::Point<3>, 3>> &hull)
+      {
+        triangles.reserve(hull.size());
+        for (const auto &t : hull)
+          triangles.emplace_back(to_cgal(t[0]), to_cgal(t[1]), to_cgal(t[2]));
+        if (!triangles.empty())
+          tree.insert(triangles.cbegin(), triangles.cend());
+      }
+
+      HullTriangles triangles;
+      HullTreeType  tree;
+    };
+  } // namespace
+
+
+
+  HullProjection
+  project_onto_hull(const std::vector<std::array<dealii::Point<3>, 3>> &hull,
+                    const std::vector<dealii::Point<3>>                &queries)
+  {
+    const HullTree hull_tree(hull);
+    HullProjection result;
+    if (hull_tree.triangles.empty())
+      return result;
+    result.points.reserve(queries.size());
+    result.faces.reserve(queries.size());
+    for (const auto &q : queries)
+    {
+      const auto [point, face]
+        = hull_tree.tree.closest_point_and_primitive(to_cgal(q));
+      result.points.push_back(from_cgal(point));
+      result.faces.push_back(
+        static_cast<unsigned int>(face - hull_tree.triangles.cbegin()));
+    }
+    return result;
+  }
+
+
+
   std::vector<double>
   distance_to_hull(const std::vector<std::array<dealii::Point<3>, 3>> &hull,
                    const std::vector<dealii::Point<3>>                &queries)
   {
-    using Triangles = std::vector<Kernel::Triangle_3>;
-    using Primitive
-      = CGAL::AABB_triangle_primitive<Kernel, Triangles::iterator>;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-    Triangles triangles;
-    triangles.reserve(hull.size());
-    for (const auto &t : hull)
-      triangles.emplace_back(to_cgal(t[0]), to_cgal(t[1]), to_cgal(t[2]));
-    Tree                tree(triangles.begin(), triangles.end());
+    const HullTree      hull_tree(hull);
+    const auto         &triangles = hull_tree.triangles;
+    const auto         &tree      = hull_tree.tree;
     std::vector<double> d(queries.size());
     if (triangles.empty())
       return d;

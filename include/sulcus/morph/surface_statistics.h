@@ -133,6 +133,8 @@ namespace sulcus
     double              area = 0, volume = 0, hull_area = 0;
     double              gyrification_index = 0;
     std::vector<double> sulcal_depth;
+    /** The convex hull (for local measures such as the LGI). */
+    std::vector<std::array<dealii::Point<3>, 3>> hull;
     /** Wall time of the hull and of the depth queries. */
     double hull_seconds = 0, depth_seconds = 0;
   };

@@ -31,6 +31,21 @@ namespace sulcus
    * given by @p hull (from convex_hull_triangles), through an AABB tree, so
    * that a million queries take a fraction of a second.
    */
+  /** The nearest points of the hull to some queries, and their faces. */
+  struct HullProjection
+  {
+    std::vector<dealii::Point<3>> points;
+    std::vector<unsigned int>     faces;
+  };
+
+  /**
+   * The point of the hull @p hull (from convex_hull_triangles) nearest to
+   * each of @p queries, and the hull triangle it lies on (AABB tree).
+   */
+  HullProjection
+  project_onto_hull(const std::vector<std::array<dealii::Point<3>, 3>> &hull,
+                    const std::vector<dealii::Point<3>> &queries);
+
   std::vector<double>
   distance_to_hull(const std::vector<std::array<dealii::Point<3>, 3>> &hull,
                    const std::vector<dealii::Point<3>>                &queries);
