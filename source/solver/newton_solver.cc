@@ -121,6 +121,8 @@ namespace sulcus
           << " iterations (|R| = " << a.residual_norm << ", tolerance "
           << tolerance << ")";
         result.failure = s.str();
+        if (energy && prm.verbose)
+          report_derivatives(u);
         return result;
       }
 
@@ -237,6 +239,12 @@ namespace sulcus
         a       = assemble(u, true);
         applied = 0.;
         shift   = std::max(10. * shift, minimum_shift);
+        // Beyond 10¹² λ_min (10⁸ times the ratio of the diagonals of K and
+        // M) the step is a vanishing multiple of the gradient, whose decrease
+        // of Π is below round-off: give up, so that the step is cut, rather
+        // than iterate in place.
+        if (shift > 1e12 * minimum_shift)
+          break;
       }
       if (shift > applied)
       {
@@ -300,11 +308,66 @@ namespace sulcus
         alpha *= 0.5;
       }
     }
+    if (prm.verbose)
+      report_derivatives(u);
     std::ostringstream s;
     s << "no descent of the incremental potential even with the tangent "
          "shifted by "
       << shift << " M (det F <= 0 or an unstable state)";
     return s.str();
+  }
+
+
+
+  template <int dim>
+  void
+  NewtonSolver<dim>::report_derivatives(const TrilinosWrappers::MPI::Vector &u)
+  {
+    const TrilinosWrappers::MPI::Vector d = update;
+    const Assembly                      a = assemble(u, true);
+    const TrilinosWrappers::MPI::Vector r = residual;
+    TrilinosWrappers::MPI::Vector       Kd(r), r_plus(r);
+    tangent.vmult(Kd, d);
+    const double slope = r * d;
+    pcout << "    derivatives along the last update d (|d| = " << d.l2_norm()
+          << ", R.d = " << slope << ", |Kd| = " << Kd.l2_norm()
+          << ", Pi = " << a.potential << "):" << std::endl;
+    for (double eps = 1.; eps >= 1e-7; eps /= 10.)
+    {
+      // The terms' own statistics at both states: which term jumps.
+      const auto term_statistics = [&]()
+      {
+        std::vector<std::pair<std::string, double>> all;
+        for (const auto &term : model.terms())
+          for (const auto &entry : term->statistics())
+            all.push_back(entry);
+        return all;
+      };
+      trial = u;
+      trial.add(eps, d);
+      const Assembly plus = assemble(trial, false);
+      r_plus              = residual;
+      const auto at_plus  = term_statistics();
+      trial.add(-2. * eps, d);
+      const Assembly     minus    = assemble(trial, false);
+      const auto         at_minus = term_statistics();
+      std::ostringstream changed;
+      for (std::size_t i = 0; i < at_plus.size(); ++i)
+        if (at_plus[i].second != at_minus[i].second)
+          changed << ' ' << at_plus[i].first << ' ' << at_minus[i].second
+                  << " -> " << at_plus[i].second;
+      r_plus -= residual;
+      r_plus /= 2. * eps;
+      r_plus -= Kd;
+      pcout << "      eps " << eps << ": (Pi(+) - Pi(-)) / 2 eps = "
+            << (plus.potential - minus.potential) / (2. * eps)
+            << ", |dR / 2 eps - Kd| / |Kd| = "
+            << r_plus.l2_norm() / Kd.l2_norm()
+            << (plus.valid && minus.valid ? "" : " (a state not valid)")
+            << (plus.crossed || minus.crossed ? " (a crossing)" : "")
+            << "; from - to +:" << changed.str() << std::endl;
+    }
+    assemble(u, true);
   }
 
 

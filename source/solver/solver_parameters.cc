@@ -41,7 +41,12 @@ namespace sulcus
                       "false",
                       Patterns::Bool(),
                       "Print |R| and the line-search step of every Newton "
-                      "iteration.");
+                      "iteration; when a solve fails, central differences "
+                      "of the potential and residual along its last update "
+                      "against R.d and K d, and the term statistics that "
+                      "change across them (a jump of the potential shows "
+                      "as a difference that does not shrink with the "
+                      "step).");
     prm.declare_entry(
       "Globalisation",
       "residual",
@@ -49,7 +54,9 @@ namespace sulcus
       "residual: backtracking on |R|. energy: every step must decrease the "
       "incremental potential E + η/(2Δt)|u - u_n|²; a direction that does "
       "not descend is replaced by that of the shifted tangent K + λM "
-      "(λ raised tenfold until it descends, lowered after full steps). "
+      "(λ raised tenfold until it descends, lowered after full steps, "
+      "at most 10⁸ times the ratio of the diagonals of K and M, kept "
+      "from step to step). "
       "The converged state is the same; the path through an instability "
       "follows stable states. kinsol: SUNDIALS KINSOL's Newton with its "
       "line search on |R|², using the same residual, tangent, linear "

@@ -88,6 +88,17 @@ namespace sulcus
                   double                         forcing,
                   NewtonResult                  &result);
 
+    /**
+     * Verbose trace of a failed energy update: along the last update d,
+     * central differences of Π and R over a range of steps ε against R·d
+     * and K d. Errors that fall as ε² say that R and K are the derivatives
+     * of Π; a plateau or a jump says which is not (an inconsistent term, a
+     * kink of the energy at @p u). Leaves the tangent and residual
+     * assembled at @p u.
+     */
+    void
+    report_derivatives(const TrilinosWrappers::MPI::Vector &u);
+
     /** One residual-backtracking update; empty string or why not. */
     std::string
     residual_update(TrilinosWrappers::MPI::Vector &u,
