@@ -29,12 +29,18 @@ namespace sulcus
   {
     if (listed_at.size() != surface.n_vertices())
       return std::numeric_limits<double>::max();
-    double largest = 0.;
+    // Measured against the smallest spacing, not each vertex's own: a
+    // pair is listed within Proximity · a_s of its slave s, and a face of
+    // larger cells that moved half the margin of its own spacing could
+    // otherwise come within the reach of s unlisted, and enter the lists
+    // at the next refresh already deep in the skin: a jump of the energy.
+    double largest = 0., smallest = std::numeric_limits<double>::max();
     for (unsigned int v = 0; v < surface.n_vertices(); ++v)
-      largest = std::max(largest,
-                         surface.position(v).distance(listed_at[v])
-                           / surface.spacing(v));
-    return largest;
+    {
+      largest  = std::max(largest, surface.position(v).distance(listed_at[v]));
+      smallest = std::min(smallest, surface.spacing(v));
+    }
+    return largest / smallest;
   }
 
 

@@ -64,8 +64,9 @@ namespace sulcus
                       Patterns::Double(),
                       "Faces within this fraction of a of a vertex are its "
                       "contact candidates; the lists are refreshed when a "
-                      "vertex has moved half the margin (Proximity - Skin) "
-                      "· a.");
+                      "vertex has moved half the margin (Proximity - "
+                      "Skin (1 + Onset/2)) times the smallest a of the "
+                      "surface.");
     prm.declare_entry("Symmetry plane",
                       "true",
                       Patterns::Bool(),

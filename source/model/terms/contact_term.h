@@ -122,7 +122,10 @@ namespace sulcus
       return skin * (1. + 0.5 * onset);
     }
 
-    /** The largest move of a vertex since the lists were made, over a_v. */
+    /**
+     * The largest move of a vertex since the lists were made, over the
+     * smallest spacing a of the surface.
+     */
     double
     largest_move() const;
 
