@@ -185,7 +185,7 @@ namespace sulcus
     {
       const auto   x   = pair_coordinates<dim>(x_s, face_points(f));
       const double phi = feature_distance<dim>(x.data(), feature);
-      if (phi > -delta && phi < reach() * surface.spacing(s)
+      if (phi < reach() * surface.spacing(s)
           && (feature.kind == Feature::interior || phi > tolerance))
         result.push_back({f, feature, phi, weight});
     };

@@ -77,10 +77,12 @@ namespace sulcus
 
     /**
      * The distance φ of the slave point s = x[0..dim) from the feature
-     * @p feature of the face x[dim..): for the interior the signed distance
-     * from the face's plane (positive on the side its outward normal points
-     * to, negative once s has crossed it), for an edge or a vertex the
-     * (unsigned) distance to it. φ is continuous with its first derivative
+     * @p feature of the face x[dim..): for the interior the distance from
+     * the face's plane, for an edge or a vertex the distance to it. All
+     * are unsigned, so that a slave on the back of a face (reached around
+     * its edge) is pushed away on its own side and the energy has no jump
+     * where a signed distance would leave the skin on the far side. φ is
+     * continuous with its first derivative
      * across the borders of the features, so the contact energy built on
      * it is smooth where the nearest feature changes. Templated so that
      * Sacado differentiates it twice.
@@ -89,6 +91,7 @@ namespace sulcus
     T
     feature_distance(const T *x, const Feature &feature)
     {
+      using std::abs;
       const T   *s = x;
       const auto corner
         = [x](const unsigned int k) { return x + (k + 1) * dim; };
@@ -120,7 +123,7 @@ namespace sulcus
       if constexpr (dim == 2)
       {
         const T n[2] = {b[1] - a[1], a[0] - b[0]};
-        return (n[0] * (s[0] - a[0]) + n[1] * (s[1] - a[1])) / norm<2>(n);
+        return abs((n[0] * (s[0] - a[0]) + n[1] * (s[1] - a[1])) / norm<2>(n));
       }
       else
       {
@@ -130,9 +133,9 @@ namespace sulcus
         const T  n[3] = {u[1] * v[2] - u[2] * v[1],
                          u[2] * v[0] - u[0] * v[2],
                          u[0] * v[1] - u[1] * v[0]};
-        return (n[0] * (s[0] - a[0]) + n[1] * (s[1] - a[1])
-                + n[2] * (s[2] - a[2]))
-               / norm<3>(n);
+        return abs(
+          (n[0] * (s[0] - a[0]) + n[1] * (s[1] - a[1]) + n[2] * (s[2] - a[2]))
+          / norm<3>(n));
       }
     }
 
