@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace sulcus
 {
@@ -19,19 +20,15 @@ namespace sulcus
   {
     using namespace command_tools;
 
-    /** The comma-separated parts of @p list. */
+    /** The comma-separated parts of @p list, empty parts left out. */
     std::vector<std::string>
     split(const std::string &list)
     {
       std::vector<std::string> parts;
-      std::size_t              begin = 0;
-      while (begin <= list.size())
-      {
-        const std::size_t comma = std::min(list.find(',', begin), list.size());
-        if (comma > begin)
-          parts.push_back(list.substr(begin, comma - begin));
-        begin = comma + 1;
-      }
+      std::stringstream        in(list);
+      for (std::string part; std::getline(in, part, ',');)
+        if (!part.empty())
+          parts.push_back(part);
       return parts;
     }
   } // namespace

@@ -46,6 +46,17 @@ namespace sulcus
       return 0.5 * cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
     }
 
+    /** The indices of the cell of width @p width that holds @p p. */
+    std::array<long, 3>
+    grid_index(const dealii::Point<3> &p, const double width)
+    {
+      return {{static_cast<long>(std::floor(p[0] / width)),
+               static_cast<long>(std::floor(p[1] / width)),
+               static_cast<long>(std::floor(p[2] / width))}};
+    }
+
+
+
     /** Three cell indices in one key, 21 bits each. */
     long
     pack(const std::array<long, 3> &i)
@@ -107,9 +118,7 @@ namespace sulcus
       std::array<long, 3>
       index(const dealii::Point<3> &p) const
       {
-        return {{static_cast<long>(std::floor(p[0] / width)),
-                 static_cast<long>(std::floor(p[1] / width)),
-                 static_cast<long>(std::floor(p[2] / width))}};
+        return grid_index(p, width);
       }
 
       long
@@ -146,9 +155,7 @@ namespace sulcus
       long
       key(const dealii::Point<3> &p) const
       {
-        return pack({{static_cast<long>(std::floor(p[0] / width)),
-                      static_cast<long>(std::floor(p[1] / width)),
-                      static_cast<long>(std::floor(p[2] / width))}});
+        return pack(grid_index(p, width));
       }
 
       /** The centre of weight of @p cell, or @p fallback if it is empty. */

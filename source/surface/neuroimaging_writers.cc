@@ -57,12 +57,16 @@ namespace sulcus
     void
     append(std::string &bytes, const T value, const bool big)
     {
+      static const bool little = []()
+      {
+        const std::uint16_t one = 1;
+        char                first;
+        std::memcpy(&first, &one, 1);
+        return first == 1;
+      }();
       char b[sizeof(T)];
       std::memcpy(b, &value, sizeof(T));
-      const std::uint16_t one = 1;
-      char                first;
-      std::memcpy(&first, &one, 1);
-      if ((first == 1) == big)
+      if (little == big)
         std::reverse(b, b + sizeof(T));
       bytes.append(b, sizeof(T));
     }

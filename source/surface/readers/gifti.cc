@@ -309,7 +309,6 @@ namespace sulcus
             name += "_" + std::to_string(result.fields.size());
           }
           result.fields.emplace_back(name, a.values);
-          result.field_lines.push_back(a.line);
         }
       }
 

@@ -63,8 +63,6 @@ namespace sulcus
       /** Empty if the file has no point set and triangles. */
       SurfaceMesh                                              surface;
       std::vector<std::pair<std::string, std::vector<double>>> fields;
-      /** The line of each field's DataArray, for messages. */
-      std::vector<unsigned int> field_lines;
     };
 
     GiftiContent
