@@ -7,6 +7,7 @@
 #include <sulcus/morph/curvature_accuracy.h>
 #include <sulcus/morph/disk_commands.h>
 #include <sulcus/morph/disk_topology.h>
+#include <sulcus/morph/geodesic_depth.h>
 #include <sulcus/morph/local_gyrification.h>
 #include <sulcus/morph/morph_commands.h>
 #include <sulcus/morph/surface_render.h>
@@ -159,10 +160,12 @@ namespace sulcus
     {
       const CommandLine cl(args,
                            surface_flags,
-                           with(surface_options, {"--lgi-radius", "--out"}));
+                           with(surface_options,
+                                {"--lgi-radius", "--depth-band", "--out"}));
       cl.expect_positional(1,
                            "sulcus-morph stats IN [--saddle-band B] "
-                           "[--lgi-radius R] [--out OUT] [--json]");
+                           "[--lgi-radius R] [--depth-band B] [--out OUT] "
+                           "[--json]");
       AnalysedSurface s     = analyse(cl, cl.positional()[0]);
       auto            start = Clock::now();
       const double    band  = cl.number("--saddle-band", 0.125, 0, 0.5);
@@ -201,6 +204,12 @@ namespace sulcus
       const LocalGyrification lgi  = local_gyrification(
         *s.mesh, g.hull, cl.number("--lgi-radius", 0.15 * size, 1e-300, 1e300));
       s.seconds["lgi"] = lgi.seconds;
+      start            = Clock::now();
+      const std::vector<double> geodesic
+        = geodesic_depth(*s.mesh,
+                         g.sulcal_depth,
+                         cl.number("--depth-band", 0.01 * size, 0, 1e300));
+      s.seconds["geodesic_depth"] = seconds_since(start);
       if (cl.has("--out"))
       {
         VertexFields f;
@@ -208,6 +217,7 @@ namespace sulcus
                      {"H", &s.curvature.mean},
                      {"H_rescaled", &s.rescaled},
                      {"sulcal_depth", &g.sulcal_depth},
+                     {"geodesic_depth", &geodesic},
                      {"LGI", &lgi.vertex}};
         write_vertex_fields(*s.mesh, f, cl.value("--out", ""));
       }
@@ -230,6 +240,11 @@ namespace sulcus
         .add("sulcal_depth_mean", depth_mean)
         .add("sulcal_depth_max",
              *std::max_element(g.sulcal_depth.begin(), g.sulcal_depth.end()))
+        .add("geodesic_depth_mean",
+             std::accumulate(geodesic.begin(), geodesic.end(), 0.)
+               / geodesic.size())
+        .add("geodesic_depth_max",
+             *std::max_element(geodesic.begin(), geodesic.end()))
         .add("si_fractions", fractions)
         .add("si_peaks", si.peaks(2, 5))
         .add("h_rescaled_peak", interior_peak(hr))

@@ -13,7 +13,9 @@
 //  6. adaptive refinement: a linear field survives refine and coarsen with
 //     SolutionTransfer exactly (Q1, Q2, 2D, 3D, three vectors at once), and
 //     the strategy refines where any criterion asks and coarsens only where
-//     all allow it.
+//     all allow it;
+//  7. the geodesic sulcal depth of a dented sphere converges to the arc
+//     length from the dent's rim, at first order.
 
 #include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
@@ -28,8 +30,11 @@
 #include <sulcus/geometry/initial_refinement.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
+#include <sulcus/morph/analytic_surface.h>
 #include <sulcus/morph/disk_map.h>
 #include <sulcus/morph/fixed_pattern_solver.h>
+#include <sulcus/morph/geodesic_depth.h>
+#include <sulcus/morph/surface_statistics.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/refinement/refinement_strategy.h>
@@ -440,6 +445,67 @@ namespace
     deallog << "strategy: one criterion keeping a cell prevents coarsening: "
             << (coarsened == 0 ? "yes" : "NO") << std::endl;
   }
+
+
+  /**
+   * The unit sphere with its cap z > cos θ0 mirrored into the body (the
+   * unit ball less the unit ball centred at 2 cos θ0 on the z axis): a
+   * mirrored point that came from polar angle θ lies at the arc length
+   * θ0 − θ from the rim along the dent, and at cos θ − cos θ0 below the
+   * flat face of the hull; every point of the rest is on the hull.
+   */
+  void
+  check_geodesic_depth()
+  {
+    const double theta0 = M_PI / 3, c0 = std::cos(theta0);
+    double       last_max = 0, last_mean = 0;
+    for (unsigned int level = 3; level <= 6; ++level)
+    {
+      SurfaceMesh sphere
+        = AnalyticSurface("sphere").mesh(TestMeshKind::regular, level);
+      std::vector<double> exact_geodesic, exact_euclidean;
+      std::vector<char>   dented;
+      for (auto &p : sphere.vertices)
+      {
+        dented.push_back(p[2] > c0);
+        exact_geodesic.push_back(p[2] > c0 ? theta0 - std::acos(p[2]) : 0.);
+        exact_euclidean.push_back(p[2] > c0 ? p[2] - c0 : 0.);
+        if (p[2] > c0)
+          p[2] = 2 * c0 - p[2];
+      }
+      const TriangleMesh        mesh(sphere, "dented sphere");
+      const GlobalMeasures      g = global_measures(mesh);
+      const std::vector<double> depth
+        = geodesic_depth(mesh, g.sulcal_depth, 1e-9);
+      double       max_error = 0, mean_error = 0, euclidean_error = 0;
+      unsigned int n = 0;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+      {
+        const unsigned int i = mesh.input_index(v);
+        if (!dented[i])
+          continue;
+        const double e = std::abs(depth[v] - exact_geodesic[i]);
+        max_error      = std::max(max_error, e);
+        mean_error += e;
+        euclidean_error
+          = std::max(euclidean_error,
+                     std::abs(g.sulcal_depth[v] - exact_euclidean[i]));
+        ++n;
+      }
+      mean_error /= n;
+      deallog << "geodesic depth, dented sphere level " << level << ": "
+              << mesh.n_faces() << " faces, " << n
+              << " dented vertices, max error " << std::setprecision(3)
+              << max_error << ", mean error " << mean_error;
+      if (last_max > 0)
+        deallog << " (rates " << std::log2(last_max / max_error) << ", "
+                << std::log2(last_mean / mean_error) << ")";
+      deallog << ", Euclidean depth max error " << euclidean_error
+              << std::setprecision(6) << std::endl;
+      last_max  = max_error;
+      last_mean = mean_error;
+    }
+  }
 } // namespace
 
 
@@ -461,4 +527,5 @@ main(int argc, char **argv)
   check_transfer<3>(1);
   check_transfer<3>(2);
   check_strategy();
+  check_geodesic_depth();
 }

@@ -21,10 +21,12 @@ namespace sulcus
    * of a half brain, by a penalty on the gap (doc/theory.md, "Contact").
    * Every outer vertex s is a slave. Against a face f of the surface that
    * does not contain s, φ is its distance to
-   * the nearest part of f: the signed distance n_f · (x_s − x_f) from the
-   * plane of f (n_f the outward normal) where its projection falls inside
-   * f, else the distance to the nearest edge or vertex of f (continuous
-   * with its derivative across those borders). The energy
+   * the nearest part of f: the distance |n_f · (x_s − x_f)| from the plane
+   * of f (n_f the outward normal) where its projection falls inside f,
+   * else the distance to the nearest edge or vertex of f (continuous with
+   * its derivative across those borders). It is unsigned, so that a slave
+   * reaching the back of a thin wall around its edge enters the skin
+   * smoothly instead of deep inside it. The energy
    *
    *   E = Σ w ½ k A_s ⟨δ_s − φ⟩²,   k = κ K / a_s,   δ_s = skin · a_s,
    *
