@@ -166,12 +166,27 @@ namespace sulcus
   std::vector<typename ContactTerm<dim>::Push>
   ContactTerm<dim>::pushes(const unsigned int i) const
   {
-    const unsigned int s            = slaves[i];
-    const Point<dim>  &x_s          = surface.position(s);
-    const double       delta        = skin * surface.spacing(s);
-    const double       tolerance    = 1e-9 * delta;
-    const auto        &own          = surface.faces_touching(s);
-    const auto         is_candidate = [&](const unsigned int f) {
+    const unsigned int s         = slaves[i];
+    const Point<dim>  &x_s       = surface.position(s);
+    const double       delta     = skin * surface.spacing(s);
+    const double       tolerance = 1e-9 * delta;
+    const auto        &own       = surface.faces_touching(s);
+    // Every term of the complex is a feature of a candidate face, no
+    // nearer than the face itself: with no face within reach, nothing
+    // pushes (most slaves at most times). The box screens the distance.
+    const double R    = reach() * surface.spacing(s);
+    const auto   near = [&](const unsigned int f)
+    {
+      const auto points = face_points(f);
+      if (!(box_distance_square<dim>(x_s, points) < R * R))
+        return false;
+      const auto x = pair_coordinates<dim>(x_s, points);
+      return feature_distance<dim>(x.data(), nearest_feature<dim>(x_s, points))
+             < R;
+    };
+    if (std::none_of(candidates[i].begin(), candidates[i].end(), near))
+      return {};
+    const auto is_candidate = [&](const unsigned int f) {
       return std::binary_search(candidates[i].begin(), candidates[i].end(), f);
     };
     // The faces of the complex: the candidates and the faces at s.
@@ -303,6 +318,8 @@ namespace sulcus
     const auto &other = surface.face(f);
     for (const unsigned int g : surface.faces_at(s))
     {
+      if (boxes_apart<dim>(face_points(g), face_points(f)))
+        continue;
       // Faces that touch in the reference (a vertex, an edge or a hanging
       // vertex in common) stay in touch; they cross only by inverting a
       // cell, which det F > 0 refuses.

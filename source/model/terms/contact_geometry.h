@@ -227,6 +227,53 @@ namespace sulcus
       return {norm<3>(w), m};
     }
 
+    /**
+     * Squared distance from @p s to the bounding box of @p face: no larger
+     * than that to the face itself, so a cheap screen for terms out of
+     * reach.
+     */
+    template <int dim>
+    double
+    box_distance_square(const Point<dim>                          &s,
+                        const std::array<const Point<dim> *, dim> &face)
+    {
+      double d2 = 0.;
+      for (unsigned int c = 0; c < dim; ++c)
+      {
+        double lo = (*face[0])[c], hi = lo;
+        for (unsigned int k = 1; k < dim; ++k)
+        {
+          lo = std::min(lo, (*face[k])[c]);
+          hi = std::max(hi, (*face[k])[c]);
+        }
+        const double out = std::max({lo - s[c], s[c] - hi, 0.});
+        d2 += out * out;
+      }
+      return d2;
+    }
+
+    /** Whether the bounding boxes of two faces are disjoint (exact). */
+    template <int dim>
+    bool
+    boxes_apart(const std::array<const Point<dim> *, dim> &f,
+                const std::array<const Point<dim> *, dim> &g)
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+      {
+        double f_lo = (*f[0])[c], f_hi = f_lo, g_lo = (*g[0])[c], g_hi = g_lo;
+        for (unsigned int k = 1; k < dim; ++k)
+        {
+          f_lo = std::min(f_lo, (*f[k])[c]);
+          f_hi = std::max(f_hi, (*f[k])[c]);
+          g_lo = std::min(g_lo, (*g[k])[c]);
+          g_hi = std::max(g_hi, (*g[k])[c]);
+        }
+        if (f_hi < g_lo || g_hi < f_lo)
+          return true;
+      }
+      return false;
+    }
+
     /** Parameter of the projection of @p s onto the line through a, b. */
     template <int dim>
     double
