@@ -32,8 +32,9 @@ namespace sulcus
    * Every rank holds the whole surface (replicated, not a ghost layer):
    * a rank's slave vertices (those whose first DoF it owns) may touch any
    * face, and the surface is small against the volume (for N cells, about
-   * N^(2/3)); its cost at 10^6 faces is not measured yet
-   * (doc/benchmarks.md, "Self-contact cost").
+   * N^(2/3)); at 10^6 faces it holds about 0.8 GB per rank
+   * (doc/benchmarks.md, "Self-contact cost in 3D"), where a ghost layer
+   * of the faces near a rank's own would be the next step.
    *
    * The constraints of the surface DoFs (hanging nodes of an adaptive mesh,
    * the supports) are replicated as well, so that a rank can condense a
