@@ -15,7 +15,9 @@
 //     the strategy refines where any criterion asks and coarsens only where
 //     all allow it;
 //  7. the geodesic sulcal depth of a dented sphere converges to the arc
-//     length from the dent's rim, at first order.
+//     length from the dent's rim, at first order, and its local
+//     gyrification index at the dent's centre to the kernel mean of the
+//     area ratio 1 / cos θ of the dent over the hull's flat face.
 
 #include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
@@ -34,6 +36,7 @@
 #include <sulcus/morph/disk_map.h>
 #include <sulcus/morph/fixed_pattern_solver.h>
 #include <sulcus/morph/geodesic_depth.h>
+#include <sulcus/morph/local_gyrification.h>
 #include <sulcus/morph/surface_statistics.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/physics/neo_hookean_growth.h>
@@ -452,13 +455,30 @@ namespace
    * unit ball less the unit ball centred at 2 cos θ0 on the z axis): a
    * mirrored point that came from polar angle θ lies at the arc length
    * θ0 − θ from the rim along the dent, and at cos θ − cos θ0 below the
-   * flat face of the hull; every point of the rest is on the hull.
+   * flat face of the hull; every point of the rest is on the hull. The
+   * dent projects vertically onto that face (the nearest hull point of a
+   * point within 0.6 of the axis), with the area ratio 1 / cos θ =
+   * 1 / sqrt(1 − s²) at the distance s from the axis, so that the LGI of
+   * kernel radius r < sin θ0 at the dent's centre is the kernel mean
+   * ∫ w(s) s / sqrt(1 − s²) ds / ∫ w(s) s ds, w = (1 − s²/r²)².
    */
   void
-  check_geodesic_depth()
+  check_dented_sphere()
   {
-    const double theta0 = M_PI / 3, c0 = std::cos(theta0);
-    double       last_max = 0, last_mean = 0;
+    const double       theta0 = M_PI / 3, c0 = std::cos(theta0);
+    const double       radius    = 0.5;
+    double             exact_lgi = 0, kernel = 0;
+    const unsigned int n_steps = 4000; // Simpson's rule
+    for (unsigned int k = 0; k <= n_steps; ++k)
+    {
+      const double s = radius * k / n_steps;
+      const double c = (k == 0 || k == n_steps) ? 1 : (k % 2 ? 4 : 2);
+      const double w = std::pow(1 - s * s / (radius * radius), 2) * s;
+      exact_lgi += c * w / std::sqrt(1 - s * s);
+      kernel += c * w;
+    }
+    exact_lgi /= kernel;
+    double last_max = 0, last_mean = 0;
     for (unsigned int level = 3; level <= 6; ++level)
     {
       SurfaceMesh sphere
@@ -502,6 +522,25 @@ namespace
                 << std::log2(last_mean / mean_error) << ")";
       deallog << ", Euclidean depth max error " << euclidean_error
               << std::setprecision(6) << std::endl;
+
+      // The dent's centre came from the north pole, the south pole is on
+      // the hull.
+      unsigned int centre = 0, south = 0;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+      {
+        const unsigned int i = mesh.input_index(v);
+        if (exact_geodesic[i] > exact_geodesic[mesh.input_index(centre)])
+          centre = v;
+        if (mesh.vertex(v)[2] < mesh.vertex(south)[2])
+          south = v;
+      }
+      const LocalGyrification lgi = local_gyrification(mesh, g.hull, radius);
+      deallog << "local GI, dented sphere level " << level << ", r = " << radius
+              << ": at the dent's centre " << std::setprecision(5)
+              << lgi.vertex[centre] << " (exact " << exact_lgi << ", error "
+              << std::setprecision(2) << lgi.vertex[centre] - exact_lgi
+              << "), at the far pole " << std::setprecision(5)
+              << lgi.vertex[south] << std::setprecision(6) << std::endl;
       last_max  = max_error;
       last_mean = mean_error;
     }
@@ -527,5 +566,5 @@ main(int argc, char **argv)
   check_transfer<3>(1);
   check_transfer<3>(2);
   check_strategy();
-  check_geodesic_depth();
+  check_dented_sphere();
 }
