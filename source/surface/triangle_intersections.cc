@@ -101,16 +101,6 @@ namespace sulcus
   triangles_meet(const std::array<dealii::Point<3>, 3> &t,
                  const std::array<dealii::Point<3>, 3> &s)
   {
-    // Disjoint bounding boxes: an exact answer from comparisons alone. It
-    // spares CGAL's exact arithmetic, which a coplanar pair (two faces of
-    // a flat patch) would otherwise always need.
-    for (unsigned int c = 0; c < 3; ++c)
-    {
-      const auto [t_lo, t_hi] = std::minmax({t[0][c], t[1][c], t[2][c]});
-      const auto [s_lo, s_hi] = std::minmax({s[0][c], s[1][c], s[2][c]});
-      if (t_hi < s_lo || s_hi < t_lo)
-        return false;
-    }
     using Kernel       = CGAL::Exact_predicates_inexact_constructions_kernel;
     const auto to_cgal = [](const dealii::Point<3> &p)
     { return Kernel::Point_3(p[0], p[1], p[2]); };

@@ -42,7 +42,11 @@ namespace sulcus
                 const dealii::Point<2> &c,
                 const dealii::Point<2> &d);
 
-  /** Do the closed triangles @p t and @p s meet? (CGAL, exact predicates.) */
+  /**
+   * Do the closed triangles @p t and @p s meet? (CGAL, exact predicates.)
+   * Callers with many pairs screen them by their bounding boxes first:
+   * a coplanar pair always takes CGAL's exact arithmetic.
+   */
   bool
   triangles_meet(const std::array<dealii::Point<3>, 3> &t,
                  const std::array<dealii::Point<3>, 3> &s);

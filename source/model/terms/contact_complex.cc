@@ -173,18 +173,27 @@ namespace sulcus
     const auto        &own       = surface.faces_touching(s);
     // Every term of the complex is a feature of a candidate face, no
     // nearer than the face itself: with no face within reach, nothing
-    // pushes (most slaves at most times). The box screens the distance.
-    const double R    = reach() * surface.spacing(s);
-    const auto   near = [&](const unsigned int f)
+    // pushes (most slaves at most times). The box screens the distance,
+    // and the nearest features found here are the candidates' own terms.
+    const double      R = reach() * surface.spacing(s);
+    std::vector<Push> result;
+    bool              any_near = false;
+    for (const unsigned int f : candidates[i])
     {
       const auto points = face_points(f);
       if (!(box_distance_square<dim>(x_s, points) < R * R))
-        return false;
-      const auto x = pair_coordinates<dim>(x_s, points);
-      return feature_distance<dim>(x.data(), nearest_feature<dim>(x_s, points))
-             < R;
-    };
-    if (std::none_of(candidates[i].begin(), candidates[i].end(), near))
+        continue;
+      const Feature feature = nearest_feature<dim>(x_s, points);
+      const auto    x       = pair_coordinates<dim>(x_s, points);
+      const double  phi     = feature_distance<dim>(x.data(), feature);
+      if (!(phi < R))
+        continue;
+      any_near = true;
+      // An edge or a vertex met exactly has no direction to push along.
+      if (feature.kind == Feature::interior || phi > tolerance)
+        result.push_back({f, feature, phi, 1.});
+    }
+    if (!any_near)
       return {};
     const auto is_candidate = [&](const unsigned int f) {
       return std::binary_search(candidates[i].begin(), candidates[i].end(), f);
@@ -193,15 +202,13 @@ namespace sulcus
     const auto present = [&](const unsigned int f) {
       return is_candidate(f) || std::binary_search(own.begin(), own.end(), f);
     };
-    std::vector<Push> result;
-    // An edge or a vertex met exactly has no direction to push along.
+    // The terms of shared cells, by the same rule as the candidates'.
     const auto add
       = [&](const unsigned int f, const Feature &feature, const double weight)
     {
       const auto   x   = pair_coordinates<dim>(x_s, face_points(f));
       const double phi = feature_distance<dim>(x.data(), feature);
-      if (phi < reach() * surface.spacing(s)
-          && (feature.kind == Feature::interior || phi > tolerance))
+      if (phi < R && (feature.kind == Feature::interior || phi > tolerance))
         result.push_back({f, feature, phi, weight});
     };
     const auto index_in = [this](const unsigned int f, const unsigned int v)
@@ -240,7 +247,6 @@ namespace sulcus
     std::set<std::pair<unsigned int, unsigned int>> edges;
     for (const unsigned int f : candidates[i])
     {
-      add(f, nearest_feature<dim>(x_s, face_points(f)), 1.);
       const auto &face = surface.face(f);
       for (unsigned int k = 0; k < dim; ++k)
       {

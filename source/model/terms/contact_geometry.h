@@ -227,6 +227,21 @@ namespace sulcus
       return {norm<3>(w), m};
     }
 
+    /** The range of coordinate @p c over the vertices of @p face. */
+    template <int dim>
+    std::pair<double, double>
+    coordinate_range(const std::array<const Point<dim> *, dim> &face,
+                     const unsigned int                         c)
+    {
+      double lo = (*face[0])[c], hi = lo;
+      for (unsigned int k = 1; k < dim; ++k)
+      {
+        lo = std::min(lo, (*face[k])[c]);
+        hi = std::max(hi, (*face[k])[c]);
+      }
+      return {lo, hi};
+    }
+
     /**
      * Squared distance from @p s to the bounding box of @p face: no larger
      * than that to the face itself, so a cheap screen for terms out of
@@ -240,19 +255,19 @@ namespace sulcus
       double d2 = 0.;
       for (unsigned int c = 0; c < dim; ++c)
       {
-        double lo = (*face[0])[c], hi = lo;
-        for (unsigned int k = 1; k < dim; ++k)
-        {
-          lo = std::min(lo, (*face[k])[c]);
-          hi = std::max(hi, (*face[k])[c]);
-        }
-        const double out = std::max({lo - s[c], s[c] - hi, 0.});
+        const auto [lo, hi] = coordinate_range<dim>(face, c);
+        const double out    = std::max({lo - s[c], s[c] - hi, 0.});
         d2 += out * out;
       }
       return d2;
     }
 
-    /** Whether the bounding boxes of two faces are disjoint (exact). */
+    /**
+     * Whether the bounding boxes of two faces are disjoint: exact, from
+     * comparisons alone, so it spares the exact crossing test (which a
+     * coplanar pair, two faces of a flat patch, always sends to exact
+     * arithmetic).
+     */
     template <int dim>
     bool
     boxes_apart(const std::array<const Point<dim> *, dim> &f,
@@ -260,14 +275,8 @@ namespace sulcus
     {
       for (unsigned int c = 0; c < dim; ++c)
       {
-        double f_lo = (*f[0])[c], f_hi = f_lo, g_lo = (*g[0])[c], g_hi = g_lo;
-        for (unsigned int k = 1; k < dim; ++k)
-        {
-          f_lo = std::min(f_lo, (*f[k])[c]);
-          f_hi = std::max(f_hi, (*f[k])[c]);
-          g_lo = std::min(g_lo, (*g[k])[c]);
-          g_hi = std::max(g_hi, (*g[k])[c]);
-        }
+        const auto [f_lo, f_hi] = coordinate_range<dim>(f, c);
+        const auto [g_lo, g_hi] = coordinate_range<dim>(g, c);
         if (f_hi < g_lo || g_hi < f_lo)
           return true;
       }
