@@ -261,10 +261,10 @@ namespace sulcus
 
 
   template <int dim>
+  template <typename Add>
   void
-  Model<dim>::assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const
+  Model<dim>::for_each_cell_mass(const Add &add) const
   {
-    mass                                    = 0.;
     const FESystem<dim>                 &fe = disc->fe;
     FEValues<dim>                        fe_values(disc->mapping,
                             fe,
@@ -289,8 +289,45 @@ namespace sulcus
                                      * fe_values.JxW(q);
           }
         cell->get_dof_indices(dofs);
-        disc->constraints.distribute_local_to_global(cell_matrix, dofs, mass);
+        add(cell_matrix, dofs);
       }
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const
+  {
+    mass = 0.;
+    for_each_cell_mass(
+      [&](const FullMatrix<double>                   &m,
+          const std::vector<types::global_dof_index> &dofs)
+      { disc->constraints.distribute_local_to_global(m, dofs, mass); });
+    mass.compress(VectorOperation::add);
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::assemble_lumped_mass(TrilinosWrappers::MPI::Vector &mass) const
+  {
+    // Row sums, condensed like a load: the constraints interpolate with a
+    // partition of unity, so this is also the row sum of the condensed
+    // mass matrix.
+    mass = 0.;
+    Vector<double> row_sums;
+    for_each_cell_mass(
+      [&](const FullMatrix<double>                   &m,
+          const std::vector<types::global_dof_index> &dofs)
+      {
+        row_sums.reinit(m.m());
+        for (unsigned int i = 0; i < m.m(); ++i)
+          for (unsigned int j = 0; j < m.n(); ++j)
+            row_sums(i) += m(i, j);
+        disc->constraints.distribute_local_to_global(row_sums, dofs, mass);
+      });
     mass.compress(VectorOperation::add);
   }
 
@@ -375,6 +412,18 @@ namespace sulcus
     ghosted = u;
     for (auto &term : term_list)
       term->step_accepted(ghosted, ghosted_old, dt);
+  }
+
+
+
+  template <int dim>
+  double
+  Model<dim>::frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const
+  {
+    double bound = 0.;
+    for (const auto &term : term_list)
+      bound = std::max(bound, term->frequency_bound(mass));
+    return Utilities::MPI::max(bound, disc->comm);
   }
 
 

@@ -157,6 +157,15 @@ namespace sulcus
 
   template <int dim>
   double
+  Term<dim>::frequency_bound(const TrilinosWrappers::MPI::Vector &) const
+  {
+    return 0.;
+  }
+
+
+
+  template <int dim>
+  double
   Term<dim>::dissipated_energy() const
   {
     return 0.;

@@ -107,8 +107,12 @@ namespace sulcus
       disc->setup_dofs(*scene_);
     }
     model->initialize(*disc);
-    integrator->initialize(IntegratorAccess<dim>{
-      *disc, *model, *scene_, context.timer, context.pcout});
+    integrator->initialize(IntegratorAccess<dim>{*disc,
+                                                 *model,
+                                                 *scene_,
+                                                 context.timer,
+                                                 context.pcout,
+                                                 context.output_directory});
     model->reinit();
     integrator->reinit();
     model->set_time(0., 0.);
@@ -222,9 +226,13 @@ namespace sulcus
     line << "step " << step << "  t=" << std::fixed << std::setprecision(3) << t
          << " (" << std::lround(100. * t / t_end) << "%)  cells "
          << disc->triangulation.n_global_active_cells() << "  dofs "
-         << disc->dof_handler.n_dofs() << "  newton "
-         << report.newton_iterations << "  lin " << report.linear_iterations
-         << "  min J " << std::setprecision(2) << report.state.min_J << "  GI "
+         << disc->dof_handler.n_dofs();
+    if (report.explicit_steps > 0)
+      line << "  explicit steps " << report.explicit_steps;
+    else
+      line << "  newton " << report.newton_iterations << "  lin "
+           << report.linear_iterations;
+    line << "  min J " << std::setprecision(2) << report.state.min_J << "  GI "
          << gi << "  " << clock_string(elapsed) << " eta "
          << clock_string(t > 0. ? elapsed * (t_end - t) / t : 0.);
     const auto pairs = row.find("contact_pairs");

@@ -165,6 +165,89 @@ namespace sulcus
 
 
   void
+  ExplicitParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    prm.enter_subsection("Explicit");
+    prm.declare_entry("Density",
+                      "0.01",
+                      Patterns::Double(),
+                      "Fictitious density ρ per reference volume (units "
+                      "μ_g t² / L²): smaller follows the equilibrium path "
+                      "more closely and costs more steps (the stable step "
+                      "grows as √ρ).");
+    prm.declare_entry("Damping",
+                      "10",
+                      Patterns::Double(),
+                      "γ (1/t) of the damping force ρ γ u̇; the explicit "
+                      "run has no pseudo-viscosity (Viscosity is not used).");
+    prm.declare_entry("Safety factor",
+                      "0.9",
+                      Patterns::Double(),
+                      "Each step is this fraction of the stable step "
+                      "2/ω_max, ω_max estimated by Lanczos iterations on "
+                      "the lumped mass and the tangent (0 < factor <= 1).");
+    prm.declare_entry("Report interval",
+                      "0.01",
+                      Patterns::Double(),
+                      "Length in t of one reported step: one row of "
+                      "statistics.csv and explicit.csv, and the state a "
+                      "failed step is cut back to.");
+    prm.declare_entry("Estimate interval",
+                      "0.05",
+                      Patterns::Double(),
+                      "ω_max is estimated again after this much t (and "
+                      "after every mesh change and cut-back).");
+    prm.declare_entry("Lanczos iterations",
+                      "24",
+                      Patterns::Integer(2, 500),
+                      "Iterations of each estimate of ω_max, each one "
+                      "residual evaluation.");
+    prm.declare_entry("Max cutbacks",
+                      "6",
+                      Patterns::Integer(0, 100),
+                      "Consecutive halvings of the step (from the start of "
+                      "the reported step) before the run stops with exit "
+                      "code 3.");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  ExplicitParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    prm.enter_subsection("Explicit");
+    density            = prm.get_double("Density");
+    damping            = prm.get_double("Damping");
+    safety_factor      = prm.get_double("Safety factor");
+    report_interval    = prm.get_double("Report interval");
+    estimate_interval  = prm.get_double("Estimate interval");
+    lanczos_iterations = prm.get_integer("Lanczos iterations");
+    max_cutbacks       = prm.get_integer("Max cutbacks");
+    prm.leave_subsection();
+    prm.leave_subsection();
+    const std::string at = "Time integration/Explicit/";
+    if (!(density > 0.))
+      throw InputError(at + "Density", "the density must be > 0");
+    if (!(damping >= 0.))
+      throw InputError(at + "Damping", "the damping must be >= 0");
+    if (!(safety_factor > 0. && safety_factor <= 1.))
+      throw InputError(at + "Safety factor",
+                       "the safety factor must lie in (0, 1]");
+    if (!(report_interval > 0.))
+      throw InputError(at + "Report interval",
+                       "the report interval must be > 0");
+    if (!(estimate_interval > 0.))
+      throw InputError(at + "Estimate interval",
+                       "the estimate interval must be > 0");
+  }
+
+
+
+  void
   LinearSolverParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Linear solver");

@@ -15,7 +15,11 @@
 //     first, give the statistics of one long stage;
 //  6. the self-contact term with active pairs (two blocks closer than the
 //     skin, non-matching meshes): the same finite-difference consistency,
-//     and the couplings of its candidate pairs in the sparsity pattern.
+//     and the couplings of its candidate pairs in the sparsity pattern;
+//  7. the stable step of the explicit dynamics: the Lanczos estimate of
+//     ω²_max against the tangent's largest eigenvalue (many iterations on
+//     the assembled matrix), and leapfrog steps at the estimated stable
+//     step stay bounded while twice that step blows up.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -31,6 +35,7 @@
 #include <sulcus/refinement/solution_transfer.h>
 #include <sulcus/simulator/problem_parameters.h>
 #include <sulcus/simulator/simulator.h>
+#include <sulcus/solver/damped_dynamics.h>
 
 #include <filesystem>
 #include <fstream>
@@ -618,6 +623,113 @@ end
             << (e1.size() == e2.size() && worst < 1e-10 ? "yes" : "NO")
             << std::endl;
   }
+  /**
+   * ω²_max of M_L⁻¹ K by 400 power iterations on the assembled tangent
+   * at the state the dynamics last evaluated (the reference the Lanczos
+   * estimate is compared with).
+   */
+  template <int dim>
+  double
+  reference_frequency(Setup<dim>                          &s,
+                      const TrilinosWrappers::MPI::Vector &u,
+                      const TrilinosWrappers::MPI::Vector &mass)
+  {
+    TrilinosWrappers::SparsityPattern pattern;
+    s.model->make_sparsity_pattern(pattern);
+    TrilinosWrappers::SparseMatrix K(pattern);
+    TrilinosWrappers::MPI::Vector  r, x = random_vector(s.disc, 1.), y;
+    s.disc.reinit_owned(r);
+    s.model->assemble(u, r, &K);
+    // Power iterations on the symmetric M^-1/2 K M^-1/2, free DoFs only.
+    TrilinosWrappers::MPI::Vector d = mass;
+    for (const auto i : s.disc.owned_dofs)
+      d(i) = (s.disc.constraints.is_constrained(i) || !(mass(i) > 0.))
+               ? 0.
+               : 1. / std::sqrt(mass(i));
+    double lambda = 0.;
+    y             = x;
+    for (unsigned int k = 0; k < 400; ++k)
+    {
+      x /= x.l2_norm();
+      y = x;
+      y.scale(d);
+      TrilinosWrappers::MPI::Vector Ky(y);
+      K.vmult(Ky, y);
+      Ky.scale(d);
+      lambda = Ky * x;
+      x      = Ky;
+    }
+    return lambda;
+  }
+
+  /**
+   * Leapfrog of the dynamics of @p s from rest at @p u0 (near the
+   * stress-free state) for @p steps steps of @p dt without damping (the
+   * hardest case): the largest |u| relative to |u0|, or infinity once the
+   * state became inadmissible (det F <= 0, non-finite force).
+   */
+  template <int dim>
+  double
+  amplitude_growth(Setup<dim>                          &s,
+                   DampedDynamics<dim>                 &dynamics,
+                   const TrilinosWrappers::MPI::Vector &u0,
+                   const double                         dt,
+                   const unsigned int                   steps)
+  {
+    TrilinosWrappers::MPI::Vector u = u0, v;
+    s.disc.reinit_owned(v);
+    double largest = 0.;
+    for (unsigned int k = 0; k < steps; ++k)
+    {
+      if (!dynamics.evaluate(u, 0.).valid || !std::isfinite(u.l2_norm()))
+        return std::numeric_limits<double>::infinity();
+      largest = std::max(largest, u.l2_norm());
+      dynamics.step(u, v, dt, 0.);
+    }
+    return largest / u0.l2_norm();
+  }
+
+  /**
+   * The stable step of the explicit dynamics on the disk (the reference
+   * configuration, every cell and the stiff cortex in it) released from a
+   * small random displacement: the linear regime, where the leapfrog keeps
+   * every mode bounded below the stable step and amplifies the highest
+   * one by up to 14 per step at twice the step. The estimate is tight: 5 %
+   * beyond it blows up too.
+   */
+  void
+  check_stable_step()
+  {
+    Setup<2>                      s(disk);
+    DampedDynamics<2>             dynamics(s.disc, *s.model, s.timer);
+    const double                  density = 0.01;
+    TrilinosWrappers::MPI::Vector u0      = random_vector(s.disc, 1e-4), mass;
+    s.disc.constraints.distribute(u0);
+    s.disc.reinit_owned(mass);
+    s.model->assemble_lumped_mass(mass);
+    mass *= density;
+    dynamics.reinit(density);
+    const FrequencyEstimate e         = dynamics.estimate_frequency(u0, 0., 24);
+    const double            reference = reference_frequency(s, u0, mass);
+    deallog << "stable step: 24 Lanczos iterations, Ritz value within 1% of "
+               "the largest eigenvalue of M^-1 K: "
+            << (std::abs(e.ritz / reference - 1.) < 0.01 ? "yes" : "NO")
+            << "; upper estimate above it and within 10%: "
+            << (e.upper >= reference * (1. - 1e-8) && e.upper < 1.1 * reference
+                  ? "yes"
+                  : "NO")
+            << std::endl;
+    const double stable = 2. / std::sqrt(e.upper);
+    for (const double factor : {1., 1.05, 2.})
+    {
+      const double growth
+        = amplitude_growth(s, dynamics, u0, factor * stable, 400);
+      deallog << "  400 undamped steps of " << factor
+              << " x the estimated stable step: |u| "
+              << (growth < 10. ? "stays within 10 |u0|" : "blows up")
+              << std::endl;
+    }
+  }
 } // namespace
 
 
@@ -632,6 +744,7 @@ main(int argc, char **argv)
   check_history_transfer(2);
   check_prestrain();
   check_stages();
+  check_stable_step();
   for (const std::string onset : {"0", "1.9"})
   {
     check_contact<2>(onset);

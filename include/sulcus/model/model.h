@@ -108,6 +108,13 @@ namespace sulcus
     void
     assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const;
 
+    /**
+     * The row sums of that mass matrix (owned DoFs; 0 where the
+     * constraints hold): the lumped mass of the explicit integrator.
+     */
+    void
+    assemble_lumped_mass(TrilinosWrappers::MPI::Vector &mass) const;
+
     /** Give @p u the prescribed boundary values at @p t (if any). */
     void
     apply_boundary_values(double t, TrilinosWrappers::MPI::Vector &u);
@@ -137,6 +144,13 @@ namespace sulcus
     /** A step from the previous state to @p u of length @p dt was accepted. */
     void
     step_accepted(const TrilinosWrappers::MPI::Vector &u, double dt);
+
+    /**
+     * The largest Term::frequency_bound() over the terms and all ranks
+     * (collective).
+     */
+    double
+    frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
 
     /** Energy dissipated by the terms so far. */
     double
@@ -169,6 +183,11 @@ namespace sulcus
     time() const;
 
   private:
+    /** @p add (cell mass matrix, its DoFs) for every owned cell. */
+    template <typename Add>
+    void
+    for_each_cell_mass(const Add &add) const;
+
     CorticalProfile                         profile_;
     GrowthLaw<dim>                          growth_;
     ManufacturedSolution<dim>               manufactured_;

@@ -226,6 +226,18 @@ namespace sulcus
                   const TrilinosWrappers::MPI::Vector &u_old,
                   double                               dt);
 
+    /**
+     * An upper bound of the ω² = stiffness / mass that the term's couplings
+     * may add at one DoF once they engage, for the stable step of an
+     * explicit run with the lumped mass @p mass (owned entries): the
+     * stiffness of contact pairs that are candidates but not yet pushing
+     * is invisible to an estimate from the present state. 0 (the default)
+     * for terms whose stiffness is all in the present tangent. Local to
+     * this rank (the Model takes the maximum over all ranks).
+     */
+    virtual double
+    frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
+
     /** Energy the term has dissipated so far (0 for conservative terms). */
     virtual double
     dissipated_energy() const;

@@ -77,6 +77,35 @@ namespace sulcus
     unsigned int max_cutbacks  = 12;
   };
 
+  /**
+   * The damped dynamics of `Time integration/Method = explicit`
+   * (subsection "Time integration/Explicit"): ρ ü + ρ γ u̇ = -R(u, t) with
+   * a lumped mass, leapfrog steps of a fraction of the stable step, and
+   * the cut-back when a step goes wrong (doc/theory.md).
+   */
+  struct ExplicitParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    /** ρ per reference volume, in units of μ_g t² / L². */
+    double density = 0.01;
+    /** γ (1 / t): the damping force is ρ γ u̇. */
+    double damping = 10.;
+    /** The step is this fraction of the stable step 2 / ω_max. */
+    double safety_factor = 0.9;
+    /** Length in t of one reported step (a row of statistics.csv). */
+    double report_interval = 0.01;
+    /** The stable step is estimated again after this much t. */
+    double estimate_interval = 0.05;
+    /** Lanczos iterations of each estimate of ω_max. */
+    unsigned int lanczos_iterations = 24;
+    /** Consecutive cut-backs of a reported step before the run stops. */
+    unsigned int max_cutbacks = 6;
+  };
+
   /** Inner linear solver of each Newton step. */
   struct LinearSolverParameters
   {

@@ -29,6 +29,8 @@ namespace sulcus
     const Scene<dim>         &scene;
     TimerOutput              &timer;
     const ConditionalOStream &pcout;
+    /** Where an integrator writes its own records (explicit.csv). */
+    const std::string &output_directory;
   };
 
   /** What one call of TimeIntegrator::advance() did. */
@@ -44,6 +46,8 @@ namespace sulcus
     unsigned int newton_iterations = 0;
     unsigned int linear_iterations = 0;
     unsigned int cutbacks          = 0;
+    /** Leapfrog steps of an explicit step (0 for Newton steps). */
+    unsigned int explicit_steps = 0;
     /** The accepted state (energy, min det F). */
     Assembly state;
   };

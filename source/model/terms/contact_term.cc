@@ -7,6 +7,7 @@
 
 #include <Sacado.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -315,6 +316,53 @@ namespace sulcus
   ContactTerm<dim>::couplings_changed() const
   {
     return changed;
+  }
+
+
+
+  template <int dim>
+  double
+  ContactTerm<dim>::frequency_bound(
+    const TrilinosWrappers::MPI::Vector &mass) const
+  {
+    const double h     = access->growth.current_thickness();
+    const double K     = access->profile.bulk_modulus(0., h);
+    double       bound = 0.;
+    for (unsigned int i = 0; i < slaves.size(); ++i)
+    {
+      const unsigned int s   = slaves[i];
+      const auto         dof = surface.dof(s, 0);
+      // Candidates listed at the proximity include faces near a graded or
+      // curved surface's own second ring, which never push: only a slave
+      // with a candidate within reach counts (the explicit integrator asks
+      // at every step, so the step shortens as soon as a pair engages).
+      const Point<dim> &x_s   = surface.position(s);
+      const double      range = reach() * surface.spacing(s);
+      const bool        near  = std::any_of(
+        candidates[i].begin(),
+        candidates[i].end(),
+        [&](const unsigned int f)
+        {
+          const auto points = face_points(f);
+          if (!(box_distance_square<dim>(x_s, points) < range * range))
+            return false;
+          const auto x = pair_coordinates<dim>(x_s, points);
+          return feature_distance<dim>(x.data(),
+                                       nearest_feature<dim>(x_s, points))
+                 < range;
+        });
+      const bool on_plane
+        = plane
+          && std::abs(surface.position(s)[plane->axis] - plane->position)
+               < proximity * surface.spacing(s);
+      if ((!near && !on_plane) || !mass.in_local_range(dof)
+          || !(mass(dof) > 0.))
+        continue;
+      const double kA
+        = penalty * K / surface.spacing(s) * surface.tributary_measure(s);
+      bound = std::max(bound, (near ? 2. : 1.) * kA / mass(dof));
+    }
+    return bound;
   }
 
 

@@ -101,6 +101,15 @@ namespace sulcus
     bool
     couplings_changed() const override;
 
+    /**
+     * 2 k A_s / m_s over the owned slaves with candidates (a slave and a
+     * wall as heavy as it; k A_s / m_s against the rigid plane): the
+     * penalty stiffness of pairs that may engage before the next estimate
+     * of the stable step.
+     */
+    double
+    frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const override;
+
     std::vector<std::pair<std::string, double>>
     statistics() const override;
 

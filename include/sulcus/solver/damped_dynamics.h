@@ -1,0 +1,137 @@
+#ifndef sulcus_solver_damped_dynamics_h
+#define sulcus_solver_damped_dynamics_h
+
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <sulcus/model/model.h>
+
+namespace sulcus
+{
+  using namespace dealii;
+
+  template <int dim>
+  class Discretisation;
+
+  /** An estimate of ω²_max, the largest eigenvalue of M⁻¹ K. */
+  struct FrequencyEstimate
+  {
+    /** The largest Ritz value: a lower bound (up to round-off). */
+    double ritz = 0.;
+    /**
+     * The Ritz value plus its residual norm: the distance to the nearest
+     * eigenvalue is at most that, so an upper bound once the largest
+     * Ritz pair has found the top of the spectrum.
+     */
+    double upper = 0.;
+    /**
+     * Model::frequency_bound(): what couplings that are not yet acting
+     * (contact candidates) may add. Since the largest eigenvalue of a sum
+     * of positive semi-definite operators is at most the sum of theirs,
+     * upper + couplings bounds ω²_max until the next estimate.
+     */
+    double       couplings  = 0.;
+    unsigned int iterations = 0;
+
+    /** The bound of ω²_max that sets the stable step. */
+    double
+    omega_square() const
+    {
+      return upper + couplings;
+    }
+  };
+
+  /**
+   * The numerics of the damped dynamics ρ ü + ρ γ u̇ + R(u, t) = 0 of the
+   * explicit integrator, apart from its step control so that a test can
+   * drive them at any step: the lumped mass ρ M_L (row sums, condensed
+   * through the constraints), the force R from the Model's residual (no
+   * matrix), one leapfrog step, the kinetic energy, and the estimate of
+   * ω_max from which the stable step 2/ω_max follows.
+   *
+   * The leapfrog step with the damping averaged over the step,
+   *   (1 + γΔt/2) v⁺ = (1 - γΔt/2) v - Δt M⁻¹ R(u),   u⁺ = u + Δt v⁺,
+   * is stable for Δt ω_max <= 2 whatever γ (the roots of its
+   * characteristic polynomial have product (1 - γΔt/2)/(1 + γΔt/2) and
+   * leave the unit disk through -1 exactly at Δt ω = 2), so the step limit
+   * is a property of M and K alone. ω²_max is the largest eigenvalue of
+   * M^-1/2 K M^-1/2, found by Lanczos iterations whose products K y are
+   * directional differences of the residual: every term (contact too)
+   * is in it, and no matrix is assembled.
+   */
+  template <int dim>
+  class DampedDynamics
+  {
+  public:
+    DampedDynamics(const Discretisation<dim> &discretisation,
+                   Model<dim>                &model,
+                   TimerOutput               &timer);
+
+    /** The mesh changed (or the density): mass, masks and scratch. */
+    void
+    reinit(double density);
+
+    /**
+     * R(@p u) at @p t into residual() (the model moved to t, contact
+     * candidates refreshed for @p u): energy, validity, min det F.
+     */
+    Assembly
+    evaluate(const TrilinosWrappers::MPI::Vector &u, double t);
+
+    /** The residual of the last evaluate(). */
+    const TrilinosWrappers::MPI::Vector &
+    residual() const;
+
+    /**
+     * One leapfrog step of length @p dt with damping @p gamma from the
+     * residual at @p u (evaluate() called for this u): v and u updated, the
+     * constraints applied to u.
+     */
+    void
+    step(TrilinosWrappers::MPI::Vector &u,
+         TrilinosWrappers::MPI::Vector &v,
+         double                         dt,
+         double                         gamma) const;
+
+    /** ½ vᵀ ρ M_L v over the unconstrained DoFs. */
+    double
+    kinetic_energy(const TrilinosWrappers::MPI::Vector &v) const;
+
+    /**
+     * ω²_max at (@p u, @p t) by @p iterations Lanczos steps from a fixed
+     * pseudo-random start (a function of the global DoF index, so that
+     * the estimate does not depend on the partition). Leaves residual()
+     * at @p u.
+     */
+    FrequencyEstimate
+    estimate_frequency(const TrilinosWrappers::MPI::Vector &u,
+                       double                               t,
+                       unsigned int                         iterations);
+
+    /** Model::frequency_bound() for this lumped mass (collective). */
+    double
+    coupling_bound() const;
+
+  private:
+    /** @p result = M^-1/2 K M^-1/2 @p w at the last evaluated state. */
+    void
+    apply_scaled_tangent(const TrilinosWrappers::MPI::Vector &w,
+                         TrilinosWrappers::MPI::Vector       &result);
+
+    const Discretisation<dim> &disc;
+    Model<dim>                &model;
+    TimerOutput               &timer;
+    bool                       has_contact;
+    /** ρ M_L, and 1 / (ρ M_L) on the free DoFs (0 where constrained). */
+    TrilinosWrappers::MPI::Vector mass;
+    TrilinosWrappers::MPI::Vector inverse_mass;
+    TrilinosWrappers::MPI::Vector inverse_sqrt_mass;
+    TrilinosWrappers::MPI::Vector force;
+    /** State and residual of the last evaluate() (for K y). */
+    TrilinosWrappers::MPI::Vector         base_state;
+    TrilinosWrappers::MPI::Vector         base_force;
+    mutable TrilinosWrappers::MPI::Vector scratch;
+  };
+} // namespace sulcus
+
+#endif

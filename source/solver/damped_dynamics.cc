@@ -1,0 +1,257 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <sulcus/model/discretisation.h>
+#include <sulcus/solver/damped_dynamics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace sulcus
+{
+  namespace
+  {
+    /** A number in [-1, 1] from a DoF index (splitmix64). */
+    double
+    pseudo_random(const types::global_dof_index i)
+    {
+      std::uint64_t z = static_cast<std::uint64_t>(i) + 0x9e3779b97f4a7c15ULL;
+      z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      z               = z ^ (z >> 31);
+      return 2. * static_cast<double>(z >> 11) / 9007199254740992. - 1.;
+    }
+
+    /** The largest eigenpair of the Lanczos tridiagonal (α, β). */
+    FrequencyEstimate
+    top_of_tridiagonal(const std::vector<double> &alpha,
+                       const std::vector<double> &beta,
+                       const double               last_beta)
+    {
+      const unsigned int       m = alpha.size();
+      LAPACKFullMatrix<double> T(m, m);
+      for (unsigned int i = 0; i < m; ++i)
+      {
+        T(i, i) = alpha[i];
+        if (i + 1 < m)
+          T(i, i + 1) = T(i + 1, i) = beta[i];
+      }
+      double span = 0.;
+      for (unsigned int i = 0; i < m; ++i)
+        span = std::max(span,
+                        std::abs(alpha[i]) + (i < beta.size() ? beta[i] : 0.)
+                          + (i > 0 ? beta[i - 1] : 0.));
+      Vector<double>     values;
+      FullMatrix<double> vectors;
+      T.compute_eigenvalues_symmetric(
+        -2. * span - 1., 2. * span + 1., 0., values, vectors);
+      unsigned int top = 0;
+      for (unsigned int i = 1; i < values.size(); ++i)
+        if (values(i) > values(top))
+          top = i;
+      FrequencyEstimate e;
+      e.ritz       = values(top);
+      e.upper      = e.ritz + std::abs(last_beta * vectors(m - 1, top));
+      e.iterations = m;
+      return e;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  DampedDynamics<dim>::DampedDynamics(const Discretisation<dim> &discretisation,
+                                      Model<dim>                &model,
+                                      TimerOutput               &timer)
+      : disc(discretisation)
+      , model(model)
+      , timer(timer)
+      , has_contact(model.has_term("self-contact"))
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::reinit(const double density)
+  {
+    for (auto *v : {&mass,
+                    &inverse_mass,
+                    &inverse_sqrt_mass,
+                    &force,
+                    &base_state,
+                    &base_force,
+                    &scratch})
+      disc.reinit_owned(*v);
+    model.assemble_lumped_mass(mass);
+    mass *= density;
+    // The owned DoFs of a p4est mesh are one contiguous range, in the
+    // order of the local elements.
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+    {
+      const auto   i = disc.owned_dofs.nth_index_in_set(k);
+      const double m = mass.begin()[k];
+      if (!disc.constraints.is_constrained(i) && m > 0.)
+      {
+        inverse_mass.begin()[k]      = 1. / m;
+        inverse_sqrt_mass.begin()[k] = 1. / std::sqrt(m);
+      }
+    }
+  }
+
+
+
+  template <int dim>
+  Assembly
+  DampedDynamics<dim>::evaluate(const TrilinosWrappers::MPI::Vector &u,
+                                const double                         t)
+  {
+    // No step length: the pseudo-viscosity of the quasi-static steps is
+    // off, the damping of the dynamics takes its place.
+    model.set_time(t, 0.);
+    if (has_contact)
+      model.prepare_step(u);
+    base_state       = u;
+    const Assembly a = model.assemble(u, force, nullptr);
+    base_force       = force;
+    return a;
+  }
+
+
+
+  template <int dim>
+  const TrilinosWrappers::MPI::Vector &
+  DampedDynamics<dim>::residual() const
+  {
+    return base_force;
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::step(TrilinosWrappers::MPI::Vector &u,
+                            TrilinosWrappers::MPI::Vector &v,
+                            const double                   dt,
+                            const double                   gamma) const
+  {
+    const double c = 0.5 * gamma * dt;
+    // v⁺ = ((1 - c) v - Δt M⁻¹ R) / (1 + c); constrained DoFs have no mass
+    // entry and stay at rest, the constraints then give them their values.
+    scratch = base_force;
+    scratch.scale(inverse_mass);
+    v.sadd((1. - c) / (1. + c), -dt / (1. + c), scratch);
+    u.add(dt, v);
+    disc.constraints.distribute(u);
+  }
+
+
+
+  template <int dim>
+  double
+  DampedDynamics<dim>::kinetic_energy(
+    const TrilinosWrappers::MPI::Vector &v) const
+  {
+    double sum = 0.;
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+      if (inverse_mass.begin()[k] > 0.)
+        sum += mass.begin()[k] * v.begin()[k] * v.begin()[k];
+    return 0.5 * Utilities::MPI::sum(sum, disc.comm);
+  }
+
+
+
+  template <int dim>
+  double
+  DampedDynamics<dim>::coupling_bound() const
+  {
+    return model.frequency_bound(mass);
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::apply_scaled_tangent(
+    const TrilinosWrappers::MPI::Vector &w,
+    TrilinosWrappers::MPI::Vector       &result)
+  {
+    // K y by a directional difference of R at the base state, with a
+    // perturbation 1e-7 of the displacement's size.
+    TrilinosWrappers::MPI::Vector y = w;
+    y.scale(inverse_sqrt_mass);
+    const double y_max = y.linfty_norm();
+    result             = 0.;
+    if (!(y_max > 0.))
+      return;
+    double epsilon = 1e-7 * (1. + base_state.linfty_norm()) / y_max;
+    for (unsigned int attempt = 0;; ++attempt)
+    {
+      TrilinosWrappers::MPI::Vector perturbed = base_state;
+      perturbed.add(epsilon, y);
+      disc.constraints.distribute(perturbed);
+      if (model.assemble(perturbed, force, nullptr).valid || attempt == 8)
+        break;
+      epsilon /= 16.;
+    }
+    result = force;
+    result.add(-1., base_force);
+    result /= epsilon;
+    result.scale(inverse_sqrt_mass);
+  }
+
+
+
+  template <int dim>
+  FrequencyEstimate
+  DampedDynamics<dim>::estimate_frequency(
+    const TrilinosWrappers::MPI::Vector &u,
+    const double                         t,
+    const unsigned int                   iterations)
+  {
+    TimerOutput::Scope scope(timer, "stable step estimate");
+    evaluate(u, t);
+    TrilinosWrappers::MPI::Vector q, q_old, z;
+    for (auto *v : {&q, &q_old, &z})
+      disc.reinit_owned(*v);
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+      if (inverse_mass.begin()[k] > 0.)
+        q.begin()[k] = pseudo_random(disc.owned_dofs.nth_index_in_set(k));
+    q /= q.l2_norm();
+
+    std::vector<double> alpha, beta;
+    double              last_beta = 0., beta_old = 0.;
+    for (unsigned int j = 0; j < iterations; ++j)
+    {
+      apply_scaled_tangent(q, z);
+      z.add(-beta_old, q_old);
+      const double a = z * q;
+      z.add(-a, q);
+      alpha.push_back(a);
+      last_beta = z.l2_norm();
+      // An invariant subspace: the Ritz values are eigenvalues.
+      if (!(last_beta > 1e-12 * std::abs(a)) || j + 1 == iterations)
+        break;
+      beta.push_back(last_beta);
+      q_old = q;
+      q     = z;
+      q /= last_beta;
+      beta_old = last_beta;
+    }
+    FrequencyEstimate e = top_of_tridiagonal(
+      alpha, beta, last_beta > 1e-12 * std::abs(alpha.back()) ? last_beta : 0.);
+    e.couplings = coupling_bound();
+    return e;
+  }
+
+
+
+  template class DampedDynamics<2>;
+  template class DampedDynamics<3>;
+} // namespace sulcus

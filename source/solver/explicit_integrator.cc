@@ -1,0 +1,332 @@
+#include <deal.II/base/mpi.h>
+
+#include <sulcus/model/discretisation.h>
+#include <sulcus/solver/explicit_integrator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace sulcus
+{
+  template <int dim>
+  ExplicitIntegrator<dim>::ExplicitIntegrator() = default;
+
+
+
+  template <int dim>
+  ExplicitIntegrator<dim>::~ExplicitIntegrator() = default;
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    ExplicitParameters::declare_parameters(prm);
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    prm_.parse_parameters(prm);
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::initialize(const IntegratorAccess<dim> &a)
+  {
+    access.emplace(a);
+    dynamics      = std::make_unique<DampedDynamics<dim>>(a.discretisation,
+                                                     a.model,
+                                                     a.timer);
+    has_couplings = a.model.has_term("self-contact");
+    for (auto *vector : {&u, &v, &u_start, &v_start})
+      a.discretisation.reinit_owned(*vector);
+    if (Utilities::MPI::this_mpi_process(a.discretisation.comm) == 0)
+    {
+      csv.open(a.output_directory + "/explicit.csv");
+      csv << "t,steps,dt,stable_step,omega_max,lanczos_gap,coupling_share,"
+             "kinetic_energy,elastic_energy,kinetic_ratio,cutbacks\n";
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::reinit()
+  {
+    dynamics->reinit(prm_.density);
+    // The spectrum of the new mesh is not that of the old one.
+    estimated_at = -1.;
+  }
+
+
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector &
+  ExplicitIntegrator<dim>::solution()
+  {
+    return u;
+  }
+
+
+
+  template <int dim>
+  std::vector<TrilinosWrappers::MPI::Vector *>
+  ExplicitIntegrator<dim>::state_vectors()
+  {
+    return {&u, &v};
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::estimate(const double t)
+  {
+    const FrequencyEstimate e
+      = dynamics->estimate_frequency(u, t, prm_.lanczos_iterations);
+    omega_square   = e.omega_square();
+    omega_elastic  = e.upper;
+    coupling_share = omega_square > 0. ? e.couplings / omega_square : 0.;
+    // Without stiffness (a body at rest with nothing to resist) the step
+    // is limited by the report interval alone.
+    stable_step
+      = omega_square > 0. ? 2. / std::sqrt(omega_square) : prm_.report_interval;
+    estimated_at    = t;
+    estimated_min_J = last_min_J;
+    last_gap        = e.ritz > 0. ? (e.upper - e.ritz) / e.ritz : 0.;
+  }
+
+
+
+  template <int dim>
+  Assembly
+  ExplicitIntegrator<dim>::start(const double t0)
+  {
+    v                = 0.;
+    const Assembly a = dynamics->evaluate(u, t0);
+    last_energy      = a.energy;
+    last_min_J       = a.min_J;
+    estimate(t0);
+    return a;
+  }
+
+
+
+  template <int dim>
+  typename ExplicitIntegrator<dim>::Leg
+  ExplicitIntegrator<dim>::integrate(const double t0, const double t1)
+  {
+    const double longest = step_scale * prm_.safety_factor * stable_step;
+    const auto   n       = static_cast<unsigned int>(
+      std::max(1., std::ceil((t1 - t0) / longest - 1e-9)));
+    const double dt = (t1 - t0) / n;
+    Leg          leg;
+    double       largest_energy = last_energy;
+    // A mode beyond the stable step grows by a factor of order ten per
+    // step; the kinetic energy of a snap is bounded by the elastic energy
+    // it releases. So: ten times the elastic energy and the kinetic energy
+    // of the mean motion since the start of the leg is a run-away.
+    const auto runaway = [&](const double elapsed)
+    {
+      TrilinosWrappers::MPI::Vector mean_velocity = u;
+      mean_velocity.add(-1., u_start);
+      mean_velocity /= elapsed;
+      const double kinetic = dynamics->kinetic_energy(v);
+      const double bound
+        = 10. * (largest_energy + dynamics->kinetic_energy(mean_velocity));
+      return !std::isfinite(kinetic) || kinetic > bound;
+    };
+    for (unsigned int k = 0;; ++k)
+    {
+      const double   t = k == n ? t1 : t0 + k * dt;
+      const Assembly a = dynamics->evaluate(u, t);
+      if (!a.valid)
+      {
+        std::ostringstream s;
+        s << (a.crossed ? "the surface went through itself"
+                        : "det F <= 0 or a non-finite force")
+          << " at t = " << t << " (explicit step " << k << " of " << n << ")";
+        leg.failure = s.str();
+        return leg;
+      }
+      largest_energy = std::max(largest_energy, a.energy);
+      if (k > 0 && (k % 16 == 0 || k == n) && runaway(t - t0))
+      {
+        std::ostringstream s;
+        s << "the kinetic energy ran away at t = " << t << " (explicit step "
+          << k << " of " << n << ", dt " << dt << ")";
+        leg.failure = s.str();
+        return leg;
+      }
+      // Contact candidates that came near since the estimate may make the
+      // step too long before they push (a slave of a snapping fold crosses
+      // the skin in a few steps): checked at every step, the leg is taken
+      // again with a new estimate.
+      if (k < n && has_couplings)
+      {
+        const double omega2 = omega_elastic + dynamics->coupling_bound();
+        if (dt * std::sqrt(omega2) > 2. * prm_.safety_factor * step_scale)
+        {
+          leg.stiffened = omega2;
+          return leg;
+        }
+      }
+      if (k == n)
+      {
+        leg.state = a;
+        leg.steps = n;
+        return leg;
+      }
+      // A cut-back leg is damped more (γ / scale): what failed is often a
+      // fast local motion (a wall snapping shut, a cell collapsing) that a
+      // shorter step alone would only resolve, not stop.
+      dynamics->step(u, v, dt, prm_.damping / step_scale);
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::write_row(const double       t,
+                                     const Leg         &leg,
+                                     const unsigned int cutbacks)
+  {
+    const double kinetic = dynamics->kinetic_energy(v);
+    if (!csv.is_open())
+      return;
+    const double dt = leg.steps > 0 ? (t - row_start) / leg.steps : 0.;
+    csv << std::setprecision(10) << t << ',' << leg.steps << ',' << dt << ','
+        << stable_step << ',' << std::sqrt(omega_square) << ',' << last_gap
+        << ',' << coupling_share << ',' << kinetic << ',' << leg.state.energy
+        << ',' << (leg.state.energy > 0. ? kinetic / leg.state.energy : 0.)
+        << ',' << cutbacks << '\n'
+        << std::flush;
+  }
+
+
+
+  template <int dim>
+  StepReport
+  ExplicitIntegrator<dim>::advance(const double t, const double end)
+  {
+    StepReport   report;
+    const double interval = prm_.report_interval;
+    // No sliver of a reported step at the end of the stage.
+    const double target   = end - t < 1.5 * interval ? end : t + interval;
+    u_start               = u;
+    v_start               = v;
+    row_start             = t;
+    unsigned int restarts = 0;
+    for (;;)
+    {
+      // Compressed cells are stiffer: a fold that forms raises ω_max
+      // before the next estimate is due.
+      if (estimated_at < 0.
+          || t - estimated_at >= prm_.estimate_interval - 1e-12
+          || last_min_J < 0.8 * estimated_min_J)
+        estimate(t);
+      const Leg leg = integrate(t, target);
+      if (leg.failure.empty() && !(leg.stiffened > 0.))
+      {
+        report.accepted       = true;
+        report.t              = target;
+        report.dt             = target - t;
+        report.explicit_steps = leg.steps;
+        report.state          = leg.state;
+        last_energy           = leg.state.energy;
+        last_min_J            = leg.state.min_J;
+        access->model.step_accepted(u, report.dt);
+        write_row(target, leg, report.cutbacks);
+        // Back towards the full step after a cut-back.
+        step_scale = std::min(1., 2. * step_scale);
+        return report;
+      }
+      u = u_start;
+      v = v_start;
+      if (leg.stiffened > 0. && restarts++ < 4)
+      {
+        // The bound found on the way holds from the start of the leg on,
+        // until the next estimate.
+        omega_square   = leg.stiffened;
+        coupling_share = (omega_square - omega_elastic) / omega_square;
+        stable_step    = 2. / std::sqrt(omega_square);
+        continue;
+      }
+      ++report.cutbacks;
+      access->pcout << "  cut back at t=" << t << ": " << leg.failure
+                    << "; step scale " << step_scale << " -> " << step_scale / 2
+                    << ", damping " << prm_.damping / step_scale << " -> "
+                    << 2. * prm_.damping / step_scale << std::endl;
+      step_scale /= 2.;
+      if (report.cutbacks > prm_.max_cutbacks)
+      {
+        std::ostringstream s;
+        s << "cannot grow past t = " << t << ": " << leg.failure
+          << " even with " << step_scale * 2 << " of the stable step after "
+          << report.cutbacks - 1
+          << " cut-backs; the last good state is written";
+        report.failure = s.str();
+        report.t       = t;
+        return report;
+      }
+      // The spectrum may have changed within the failed step (a contact
+      // that stiffened it): estimate again at its start.
+      estimated_at = -1.;
+    }
+  }
+
+
+
+  template <int dim>
+  bool
+  ExplicitIntegrator<dim>::may_adapt() const
+  {
+    // The dynamics carry the state through a snap; a mesh change transfers
+    // the velocity with it.
+    return true;
+  }
+
+
+
+  template <int dim>
+  Reequilibration
+  ExplicitIntegrator<dim>::reequilibrate(const double t)
+  {
+    // Nothing to solve: the transferred state and velocity go on, with a
+    // step from the new mesh's spectrum.
+    Reequilibration result;
+    const Assembly  a          = dynamics->evaluate(u, t);
+    result.transferred_energy  = a.energy;
+    result.equilibrated_energy = a.energy;
+    if (!a.valid)
+      result.failure = "det F <= 0 in the transferred state";
+    last_energy = a.energy;
+    last_min_J  = a.min_J;
+    estimate(t);
+    return result;
+  }
+
+
+
+  template class ExplicitIntegrator<2>;
+  template class ExplicitIntegrator<3>;
+} // namespace sulcus
+
+SULCUS_REGISTER_TIME_INTEGRATOR(
+  sulcus::ExplicitIntegrator,
+  "explicit",
+  "damped dynamics ρ ü + ρ γ u̇ + R = 0 with a lumped mass, leapfrog steps "
+  "of a fraction of the stable step 2/ω_max (ω_max by Lanczos iterations), "
+  "cut back from the start of a reported step when det F <= 0 or the "
+  "kinetic energy runs away (subsection Time integration/Explicit).")
