@@ -254,11 +254,21 @@ namespace sulcus
       }
       u = u_start;
       v = v_start;
-      if (leg.stiffened > 0. && restarts++ < 4)
+      if (leg.stiffened > 0.)
       {
         // The bound found on the way holds from the start of the leg on,
-        // until the next estimate.
-        omega_square   = leg.stiffened;
+        // until the next estimate, with a margin for the pairs that come
+        // near later in the leg: each restart raises ω²_max by 1.25 at
+        // least, so a few suffice.
+        if (++restarts > 20)
+        {
+          report.failure = "contact candidates kept shortening the step at "
+                           "t = "
+                           + std::to_string(t);
+          report.t = t;
+          return report;
+        }
+        omega_square   = 1.25 * std::max(leg.stiffened, omega_square);
         coupling_share = (omega_square - omega_elastic) / omega_square;
         stable_step    = 2. / std::sqrt(omega_square);
         continue;
