@@ -289,7 +289,7 @@ namespace sulcus
                                      * fe_values.JxW(q);
           }
         cell->get_dof_indices(dofs);
-        add(cell_matrix, dofs);
+        add(cell, cell_matrix, dofs);
       }
   }
 
@@ -301,7 +301,8 @@ namespace sulcus
   {
     mass = 0.;
     for_each_cell_mass(
-      [&](const FullMatrix<double>                   &m,
+      [&](const auto &,
+          const FullMatrix<double>                   &m,
           const std::vector<types::global_dof_index> &dofs)
       { disc->constraints.distribute_local_to_global(m, dofs, mass); });
     mass.compress(VectorOperation::add);
@@ -311,7 +312,10 @@ namespace sulcus
 
   template <int dim>
   void
-  Model<dim>::assemble_lumped_mass(TrilinosWrappers::MPI::Vector &mass) const
+  Model<dim>::assemble_lumped_mass(
+    TrilinosWrappers::MPI::Vector                              &mass,
+    const std::function<double(
+      const typename DoFHandler<dim>::active_cell_iterator &)> &density) const
   {
     // Row sums, condensed like a load: the constraints interpolate with a
     // partition of unity, so this is also the row sum of the condensed
@@ -319,13 +323,15 @@ namespace sulcus
     mass = 0.;
     Vector<double> row_sums;
     for_each_cell_mass(
-      [&](const FullMatrix<double>                   &m,
-          const std::vector<types::global_dof_index> &dofs)
+      [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+          const FullMatrix<double>                             &m,
+          const std::vector<types::global_dof_index>           &dofs)
       {
+        const double rho = density ? density(cell) : 1.;
         row_sums.reinit(m.m());
         for (unsigned int i = 0; i < m.m(); ++i)
           for (unsigned int j = 0; j < m.n(); ++j)
-            row_sums(i) += m(i, j);
+            row_sums(i) += rho * m(i, j);
         disc->constraints.distribute_local_to_global(row_sums, dofs, mass);
       });
     mass.compress(VectorOperation::add);

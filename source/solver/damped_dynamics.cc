@@ -78,8 +78,8 @@ namespace sulcus
 
 
   template <int dim>
-  void
-  DampedDynamics<dim>::reinit(const double density)
+  typename DampedDynamics<dim>::MassScaling
+  DampedDynamics<dim>::reinit(const double density, const double scaling_size)
   {
     for (auto *v : {&mass,
                     &inverse_mass,
@@ -89,8 +89,30 @@ namespace sulcus
                     &base_force,
                     &scratch})
       disc.reinit_owned(*v);
-    model.assemble_lumped_mass(mass);
-    mass *= density;
+    // Per cell: the density and, for the report, the volumes with and
+    // without scaling.
+    double scaled = 0., volume = 0., scaled_volume = 0.;
+    model.assemble_lumped_mass(
+      mass,
+      [&](const typename DoFHandler<dim>::active_cell_iterator &cell)
+      {
+        const double edge    = cell->minimum_vertex_distance();
+        const double factor  = edge < scaling_size
+                                 ? (scaling_size / edge) * (scaling_size / edge)
+                                 : 1.;
+        const double measure = cell->measure();
+        scaled += factor > 1. ? 1. : 0.;
+        volume += measure;
+        scaled_volume += factor * measure;
+        return density * factor;
+      });
+    MassScaling  result;
+    const double cells = Utilities::MPI::sum(
+      1. * disc.triangulation.n_locally_owned_active_cells(), disc.comm);
+    result.scaled_cells = Utilities::MPI::sum(scaled, disc.comm) / cells;
+    result.added_mass   = Utilities::MPI::sum(scaled_volume, disc.comm)
+                          / Utilities::MPI::sum(volume, disc.comm)
+                        - 1.;
     // The owned DoFs of a p4est mesh are one contiguous range, in the
     // order of the local elements.
     for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
@@ -103,6 +125,7 @@ namespace sulcus
         inverse_sqrt_mass.begin()[k] = 1. / std::sqrt(m);
       }
     }
+    return result;
   }
 
 

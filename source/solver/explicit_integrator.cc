@@ -63,7 +63,13 @@ namespace sulcus
   void
   ExplicitIntegrator<dim>::reinit()
   {
-    dynamics->reinit(prm_.density);
+    const auto scaling = dynamics->reinit(prm_.density, prm_.mass_scaling_size);
+    if (prm_.mass_scaling_size > 0.)
+      access->pcout << "explicit: mass scaling below cells of "
+                    << prm_.mass_scaling_size << " raises the density of "
+                    << std::setprecision(3) << 100. * scaling.scaled_cells
+                    << " % of the cells and adds " << 100. * scaling.added_mass
+                    << " % to the mass" << std::endl;
     // The spectrum of the new mesh is not that of the old one.
     estimated_at = -1.;
   }

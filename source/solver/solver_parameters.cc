@@ -209,6 +209,14 @@ namespace sulcus
                       "Consecutive halvings of the step (from the start of "
                       "the reported step) before the run stops with exit "
                       "code 3.");
+    prm.declare_entry("Mass scaling size",
+                      "0",
+                      Patterns::Double(),
+                      "A cell whose shortest edge (reference) is below this "
+                      "length gets the density ρ (size/edge)², so that "
+                      "slivers of an imported mesh do not set the step for "
+                      "all; 0 is off. The added mass is reported; it slows "
+                      "only the motion of those cells.");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -227,6 +235,7 @@ namespace sulcus
     estimate_interval  = prm.get_double("Estimate interval");
     lanczos_iterations = prm.get_integer("Lanczos iterations");
     max_cutbacks       = prm.get_integer("Max cutbacks");
+    mass_scaling_size  = prm.get_double("Mass scaling size");
     prm.leave_subsection();
     prm.leave_subsection();
     const std::string at = "Time integration/Explicit/";
@@ -243,6 +252,9 @@ namespace sulcus
     if (!(estimate_interval > 0.))
       throw InputError(at + "Estimate interval",
                        "the estimate interval must be > 0");
+    if (!(mass_scaling_size >= 0.))
+      throw InputError(at + "Mass scaling size",
+                       "the mass scaling size must be >= 0");
   }
 
 

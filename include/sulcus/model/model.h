@@ -13,6 +13,7 @@
 #include <sulcus/physics/cortical_profile.h>
 #include <sulcus/physics/growth_law.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -110,10 +111,15 @@ namespace sulcus
 
     /**
      * The row sums of that mass matrix (owned DoFs; 0 where the
-     * constraints hold): the lumped mass of the explicit integrator.
+     * constraints hold), with the density @p density of each cell if
+     * given: the lumped mass of the explicit integrator.
      */
     void
-    assemble_lumped_mass(TrilinosWrappers::MPI::Vector &mass) const;
+    assemble_lumped_mass(
+      TrilinosWrappers::MPI::Vector &mass,
+      const std::function<
+        double(const typename DoFHandler<dim>::active_cell_iterator &)> &density
+      = {}) const;
 
     /** Give @p u the prescribed boundary values at @p t (if any). */
     void
@@ -183,7 +189,7 @@ namespace sulcus
     time() const;
 
   private:
-    /** @p add (cell mass matrix, its DoFs) for every owned cell. */
+    /** @p add (cell, its mass matrix, its DoFs) for every owned cell. */
     template <typename Add>
     void
     for_each_cell_mass(const Add &add) const;

@@ -67,9 +67,22 @@ namespace sulcus
                    Model<dim>                &model,
                    TimerOutput               &timer);
 
-    /** The mesh changed (or the density): mass, masks and scratch. */
-    void
-    reinit(double density);
+    /** What reinit() did to the mass. */
+    struct MassScaling
+    {
+      /** Share of the cells with a raised density. */
+      double scaled_cells = 0.;
+      /** Added mass over the mass without scaling. */
+      double added_mass = 0.;
+    };
+
+    /**
+     * The mesh changed (or the density): mass, masks and scratch. Cells
+     * narrower than @p scaling_size (0: none) get the density
+     * ρ (scaling_size / shortest edge)².
+     */
+    MassScaling
+    reinit(double density, double scaling_size = 0.);
 
     /**
      * R(@p u) at @p t into residual() (the model moved to t, contact

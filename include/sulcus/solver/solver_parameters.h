@@ -104,6 +104,12 @@ namespace sulcus
     unsigned int lanczos_iterations = 24;
     /** Consecutive cut-backs of a reported step before the run stops. */
     unsigned int max_cutbacks = 6;
+    /**
+     * Mass scaling: a cell narrower than this (shortest edge, reference)
+     * gets the density ρ (size / edge)², so that no cell limits the step
+     * below what a cell of this size would; 0 is off.
+     */
+    double mass_scaling_size = 0.;
   };
 
   /** Inner linear solver of each Newton step. */
