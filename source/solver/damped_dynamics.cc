@@ -140,10 +140,7 @@ namespace sulcus
     model.set_time(t, 0.);
     if (has_contact)
       model.prepare_step(u);
-    base_state       = u;
-    const Assembly a = model.assemble(u, force, nullptr);
-    base_force       = force;
-    return a;
+    return model.assemble(u, base_force, nullptr);
   }
 
 
@@ -240,6 +237,9 @@ namespace sulcus
   {
     TimerOutput::Scope scope(timer, "stable step estimate");
     evaluate(u, t);
+    // Only the estimate needs the state it differentiates at: copied here,
+    // not at every step.
+    base_state = u;
     TrilinosWrappers::MPI::Vector q, q_old, z;
     for (auto *v : {&q, &q_old, &z})
       disc.reinit_owned(*v);

@@ -140,7 +140,7 @@ namespace sulcus
     TrilinosWrappers::MPI::Vector inverse_mass;
     TrilinosWrappers::MPI::Vector inverse_sqrt_mass;
     TrilinosWrappers::MPI::Vector force;
-    /** State and residual of the last evaluate() (for K y). */
+    /** Residual of the last evaluate(); the state of the last estimate. */
     TrilinosWrappers::MPI::Vector         base_state;
     TrilinosWrappers::MPI::Vector         base_force;
     mutable TrilinosWrappers::MPI::Vector scratch;
