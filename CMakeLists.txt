@@ -49,7 +49,8 @@ if(SULCUS_UNITY_BUILD)
     UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set(_geometry scenes/*.cc scene.cc point_supports.cc initial_refinement.cc
     ellipsoid_manifold.cc mesh_quality.cc surface_snap.cc surface_distance.cc)
-  set(_import mesh_import.cc mesh_import_parameters.cc tet_mesh.cc)
+  set(_import mesh_import.cc mesh_import_parameters.cc tet_mesh.cc
+    cortex_layers.cc)
   foreach(_group geometry import)
     list(TRANSFORM _${_group} PREPEND ${CMAKE_SOURCE_DIR}/source/geometry/)
     file(GLOB _sources CONFIGURE_DEPENDS ${_${_group}})

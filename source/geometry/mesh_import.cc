@@ -190,10 +190,9 @@ namespace sulcus
      * while fewer vertices are held.
      */
     BoundaryFit
-    fit_boundary_to_surface(ImportedMesh &mesh)
+    fit_boundary_to_surface(ImportedMesh             &mesh,
+                            const SurfaceDistance<3> &surface)
     {
-      SurfaceDistance<3> surface;
-      surface.reinit(mesh.surface);
       const auto on_boundary
         = boundary_vertices(mesh.cells, mesh.vertices.size());
       const auto around = cells_at_vertices(mesh.cells, mesh.vertices.size());
@@ -311,6 +310,14 @@ namespace sulcus
       }
     }
 
+    if (prm.layers.enabled)
+    {
+      const auto [n, removed] = remove_boundary_caps(tets);
+      report.push_back(std::to_string(n)
+                       + " tetrahedra with two or more boundary faces removed "
+                         "for the cortex layers (volume "
+                       + format(removed, 3) + ")");
+    }
     if (const unsigned int n = remove_pinched_tetrahedra(tets))
       report.push_back(std::to_string(n)
                        + " tetrahedra removed where parts of the mesh touched "
@@ -322,8 +329,10 @@ namespace sulcus
     report.push_back("split into " + std::to_string(result.cells.size())
                      + " hexahedra with "
                      + std::to_string(result.vertices.size()) + " vertices");
-    const auto        fit_start = Clock::now();
-    const BoundaryFit fit       = fit_boundary_to_surface(result);
+    const auto         fit_start = Clock::now();
+    SurfaceDistance<3> surface;
+    surface.reinit(result.surface);
+    const BoundaryFit fit = fit_boundary_to_surface(result, surface);
     report.push_back(
       "boundary edge midpoints and face centres moved onto the input "
       "surface, by at most "
@@ -334,6 +343,19 @@ namespace sulcus
     report.push_back("timing: boundary fit (" + std::to_string(fit.rounds)
                      + " rounds of projection and smoothing) in "
                      + format(seconds_since(fit_start), 3) + " s");
+    if (prm.layers.enabled)
+    {
+      const auto                layer_start = Clock::now();
+      std::optional<LayerPlane> plane;
+      if (result.has_symmetry)
+        plane = LayerPlane{result.symmetry_axis, result.symmetry_position};
+      const CortexLayerReport layers = insert_cortex_layers(
+        result.vertices, result.cells, surface, prm.layers, plane);
+      for (const auto &line : layers.lines(prm.layers))
+        report.push_back(line);
+      report.push_back("timing: cortex layers in "
+                       + format(seconds_since(layer_start), 3) + " s");
+    }
     return result;
   }
 
@@ -346,7 +368,8 @@ namespace sulcus
     ImportedMesh mesh;
     on_root(comm, [&]() { mesh = import_mesh(prm); });
 
-    // Flat arrays: cheap to pack, no serialisation of deal.II types needed.
+    // Flat arrays: cheap to pack, no serialisation of deal.II types needed;
+    // a cell is its eight vertices and its material id.
     std::vector<double>       coordinates, surface;
     std::vector<unsigned int> cells;
     if (root)
@@ -357,7 +380,10 @@ namespace sulcus
         for (const auto &p : t)
           surface.insert(surface.end(), {p[0], p[1], p[2]});
       for (const auto &c : mesh.cells)
+      {
         cells.insert(cells.end(), c.vertices.begin(), c.vertices.end());
+        cells.push_back(c.material_id);
+      }
     }
     coordinates = Utilities::MPI::broadcast(comm, coordinates, 0);
     surface     = Utilities::MPI::broadcast(comm, surface, 0);
@@ -383,10 +409,11 @@ namespace sulcus
         {{Point<3>(surface[i], surface[i + 1], surface[i + 2]),
           Point<3>(surface[i + 3], surface[i + 4], surface[i + 5]),
           Point<3>(surface[i + 6], surface[i + 7], surface[i + 8])}});
-    for (std::size_t i = 0; i < cells.size(); i += 8)
+    for (std::size_t i = 0; i < cells.size(); i += 9)
     {
       CellData<3> c;
       std::copy(cells.begin() + i, cells.begin() + i + 8, c.vertices.begin());
+      c.material_id = cells[i + 8];
       mesh.cells.push_back(c);
     }
     return mesh;

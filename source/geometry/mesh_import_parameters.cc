@@ -149,6 +149,36 @@ namespace sulcus
                       Patterns::Double(0.),
                       "Largest distance of the meshed surface from the input "
                       "surface, as a fraction of the surface cell size.");
+    prm.enter_subsection("Cortex layers");
+    prm.declare_entry("Enable",
+                      "false",
+                      Patterns::Bool(),
+                      "Build layers of hexahedra through the cortex: the "
+                      "filled mesh is shrunk away from the surface by the "
+                      "Depth and the gap filled with Number of layers cells "
+                      "under every surface quadrilateral, so that the cortex "
+                      "is resolved across its thickness without cells that "
+                      "small along it. The depth is reduced where a gyrus is "
+                      "too narrow for it (reported). Layer cells have "
+                      "material id 1.");
+    prm.declare_entry("Number of layers",
+                      "4",
+                      Patterns::Integer(),
+                      "Cells through the layered region (at least 1).");
+    prm.declare_entry("Depth",
+                      "0.075",
+                      Patterns::Double(),
+                      "Thickness of the layered region, after normalisation: "
+                      "the initial cortical thickness h(0) or a little more, "
+                      "at most half the inradius of the body.");
+    prm.declare_entry("Grading",
+                      "1",
+                      Patterns::Double(),
+                      "Thickness of each layer over that of the layer outside "
+                      "it: 1 for equal layers, more than 1 for layers that are "
+                      "thinnest at the surface (where the cortex thins to "
+                      "h(1)).");
+    prm.leave_subsection();
   }
 
 
@@ -179,6 +209,28 @@ namespace sulcus
     fine_band          = prm.get_double("Fine band depth");
     grading            = prm.get_double("Size grading");
     surface_accuracy   = prm.get_double("Surface accuracy");
+    prm.enter_subsection("Cortex layers");
+    layers.enabled   = prm.get_bool("Enable");
+    const long count = prm.get_integer("Number of layers");
+    layers.depth     = prm.get_double("Depth");
+    layers.grading   = prm.get_double("Grading");
+    prm.leave_subsection();
+    const auto layer_path
+      = [](const std::string &entry) { return path("Cortex layers/" + entry); };
+    if (layers.enabled && count < 1)
+      throw InputError(layer_path("Number of layers"),
+                       "the number of cortex layers must be at least 1, not "
+                         + std::to_string(count));
+    layers.n_layers = std::max<long>(count, 1);
+    if (layers.enabled && !(layers.depth > 0.))
+      throw InputError(layer_path("Depth"),
+                       "the depth of the cortex layers must be positive, not "
+                         + format(layers.depth));
+    if (layers.enabled && !(layers.grading > 0.))
+      throw InputError(layer_path("Grading"),
+                       "the grading of the cortex layers must be positive, "
+                       "not "
+                         + format(layers.grading));
 
     if (!(unit_scale > 0.))
       throw InputError(path("Unit scale"), "the unit scale must be positive");

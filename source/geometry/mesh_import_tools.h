@@ -1,5 +1,5 @@
-// Internal to the mesh import (mesh_import.cc and
-// mesh_import_parameters.cc): how its messages name parameters and numbers.
+// Internal to the mesh import (mesh_import.cc, mesh_import_parameters.cc
+// and cortex_layers.cc): how its messages name parameters and numbers.
 
 #ifndef sulcus_geometry_mesh_import_tools_h
 #define sulcus_geometry_mesh_import_tools_h

@@ -281,6 +281,18 @@ namespace sulcus
 
 
   template <int dim>
+  std::size_t
+  SurfaceDistance<dim>::nearest_simplex(const Point<dim> &p,
+                                        Point<dim>       &closest) const
+  {
+    double best = 0.;
+    return nearest(
+      p, [](std::size_t) { return true; }, closest, best);
+  }
+
+
+
+  template <int dim>
   Point<dim>
   SurfaceDistance<dim>::closest_point(const Point<dim> &p) const
   {

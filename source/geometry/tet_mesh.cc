@@ -201,6 +201,41 @@ namespace sulcus
 
 
 
+  std::pair<unsigned int, double>
+  remove_boundary_caps(TetMesh &mesh)
+  {
+    std::map<std::array<unsigned int, 3>, unsigned int> face_count;
+    const auto face_key = [](const std::array<unsigned int, 4> &t, unsigned k)
+    {
+      std::array<unsigned int, 3> key{
+        {t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]}};
+      std::sort(key.begin(), key.end());
+      return key;
+    };
+    for (const auto &t : mesh.tetrahedra)
+      for (unsigned int k = 0; k < 4; ++k)
+        ++face_count[face_key(t, k)];
+    std::vector<std::array<unsigned int, 4>> kept;
+    std::pair<unsigned int, double>          removed{0, 0.};
+    for (const auto &t : mesh.tetrahedra)
+    {
+      unsigned int outside = 0;
+      for (unsigned int k = 0; k < 4; ++k)
+        outside += face_count[face_key(t, k)] == 1;
+      if (outside >= 2)
+      {
+        ++removed.first;
+        removed.second += std::abs(signed_volume_6(mesh, t)) / 6.;
+      }
+      else
+        kept.push_back(t);
+    }
+    mesh.tetrahedra = std::move(kept);
+    return removed;
+  }
+
+
+
   void
   split_into_hexahedra(const TetMesh            &mesh,
                        std::vector<Point<3>>    &vertices,

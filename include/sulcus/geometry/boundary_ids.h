@@ -17,6 +17,16 @@ namespace sulcus
     /** The cut face of a half brain: a symmetry (sliding) plane. */
     constexpr dealii::types::boundary_id symmetry = 6;
   } // namespace BoundaryId
+
+  /** Material ids of the cells of an imported brain. */
+  namespace MaterialId
+  {
+    /** Cells filled into the body (and every cell of a built-in scene). */
+    constexpr dealii::types::material_id interior = 0;
+    /** The layers of hexahedra through the cortex (see insert_cortex_layers()).
+     */
+    constexpr dealii::types::material_id cortex_layers = 1;
+  } // namespace MaterialId
 } // namespace sulcus
 
 #endif

@@ -6,6 +6,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria_description.h>
 
+#include <sulcus/geometry/cortex_layers.h>
 #include <sulcus/surface/repair_options.h>
 
 #include <array>
@@ -56,6 +57,8 @@ namespace sulcus
     double               fine_band          = 0.1;
     double               grading            = 0.5;
     double               surface_accuracy   = 0.1;
+    /** Subsection Cortex layers: hexahedra through the cortex. */
+    CortexLayerParameters layers;
   };
 
   /**
@@ -80,7 +83,8 @@ namespace sulcus
    * Read a brain surface (OFF, PLY, STL, OBJ, VTK, VTU) or a tetrahedral
    * volume mesh (Gmsh .msh, Medit or Netgen neutral .mesh, VTK), check and
    * repair it, scale it, optionally keep one half, fill a surface with
-   * graded tetrahedra and split those into hexahedra.
+   * graded tetrahedra and split those into hexahedra, and optionally
+   * insert layers of hexahedra through the cortex (insert_cortex_layers()).
    *
    * A surface must be closed, manifold (non-manifold edges are refused
    * unless repair is asked for), of one large component (floating fragments

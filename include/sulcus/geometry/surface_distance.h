@@ -70,6 +70,14 @@ namespace sulcus
     Tensor<1, dim>
     normal_near(const Point<dim> &p) const;
 
+    /**
+     * The index of the simplex closest to @p p (in the order given to
+     * reinit(simplices)), its closest point in @p closest; for fields
+     * given at the simplices' vertices.
+     */
+    std::size_t
+    nearest_simplex(const Point<dim> &p, Point<dim> &closest) const;
+
     /** Number of simplices (segments or triangles) of the surface. */
     std::size_t
     n_simplices() const;

@@ -48,6 +48,19 @@ namespace sulcus
   remove_pinched_tetrahedra(TetMesh &mesh);
 
   /**
+   * Remove the tetrahedra with two or more faces on the boundary (one
+   * pass: a region one tetrahedron thick loses its outer tetrahedra once,
+   * not all of them). Their hexahedra have six of eight vertices on the
+   * surface, which cortex layers would have to push inwards along two
+   * directions at once (see insert_cortex_layers()); without them the
+   * boundary is cut across the ridge the tetrahedron capped, and the snap
+   * of later refinements brings it back towards the input surface.
+   * Returns the number removed and their volume.
+   */
+  std::pair<unsigned int, double>
+  remove_boundary_caps(TetMesh &mesh);
+
+  /**
    * Split each tetrahedron into four hexahedra through its edge midpoints,
    * face centroids and centroid, one hexahedron per corner. Shared edges
    * and faces get one midpoint, so the hexahedra are conforming. The cells
