@@ -161,23 +161,27 @@ namespace sulcus
     }
 
     /**
-     * The scaled Jacobian of a quadrilateral (lexicographic corners) with
-     * respect to the direction @p n: the smallest corner sine, negative
-     * where the corner turns the other way.
+     * The scaled Jacobian of boundary quadrilateral @p q at positions @p x,
+     * with respect to its outward area vector at the positions it was
+     * found at: the smallest corner sine, negative where a corner turns
+     * the other way.
      */
     double
-    quad_scaled_jacobian(const std::array<Point<3>, 4> &p,
-                         const Tensor<1, 3>            &n)
+    quad_scaled_jacobian(const BoundaryQuad &q, const std::vector<Point<3>> &x)
     {
-      // Corner k with its two neighbours along the cycle 0, 1, 3, 2.
+      // Corner k with its two neighbours along the cycle 0, 1, 3, 2; the
+      // corner normals a x b of that cycle point along the lexicographic
+      // normal.
       static constexpr unsigned int cycle[4] = {0, 1, 3, 2};
-      const Tensor<1, 3>            unit     = n / n.norm();
-      double                        worst    = 1.;
+      const Tensor<1, 3>            unit
+        = (q.right_handed ? 1. : -1.) * q.area / q.area.norm();
+      double worst = 1.;
       for (unsigned int k = 0; k < 4; ++k)
       {
-        const Tensor<1, 3> a = p[cycle[(k + 1) % 4]] - p[cycle[k]];
-        const Tensor<1, 3> b = p[cycle[(k + 3) % 4]] - p[cycle[k]];
-        const double       l = a.norm() * b.norm();
+        const Point<3>    &corner = x[q.v[cycle[k]]];
+        const Tensor<1, 3> a      = x[q.v[cycle[(k + 1) % 4]]] - corner;
+        const Tensor<1, 3> b      = x[q.v[cycle[(k + 3) % 4]]] - corner;
+        const double       l      = a.norm() * b.norm();
         worst
           = std::min(worst, l > 0. ? cross_product_3d(a, b) * unit / l : -1.);
       }
@@ -221,14 +225,7 @@ namespace sulcus
       }
       const auto around  = cells_at_vertices(cells, x.size());
       const auto quad_sj = [&](const unsigned int i)
-      {
-        std::array<Point<3>, 4> p;
-        for (unsigned int k = 0; k < 4; ++k)
-          p[k] = x[quads[i].v[k]];
-        return quad_scaled_jacobian(p,
-                                    quads[i].right_handed ? quads[i].area
-                                                          : -quads[i].area);
-      };
+      { return quad_scaled_jacobian(quads[i], x); };
       const auto worst_at = [&](const unsigned int v)
       {
         double worst = worst_scaled_jacobian(around[v], cells, x);
@@ -418,13 +415,18 @@ namespace sulcus
 
     // The extruded quadrilaterals: the boundary but for the cut face,
     // unfolded first where the surface mesh has folded corners.
-    const auto extruded_quads = [&]()
+    std::vector<char> at_boundary(n_vertices, 0);
+    const auto        extruded_quads = [&]()
     {
       std::vector<BoundaryQuad> all;
       for (const auto &q : boundary_quads(cells, vertices))
+      {
+        for (const unsigned int v : q.v)
+          at_boundary[v] = 1;
         if (!(on_plane(q.v[0]) && on_plane(q.v[1]) && on_plane(q.v[2])
               && on_plane(q.v[3])))
           all.push_back(q);
+      }
       return all;
     };
     std::vector<BoundaryQuad> quads = extruded_quads();
@@ -433,7 +435,6 @@ namespace sulcus
     if (report.n_unfolded > 0)
       quads = extruded_quads();
 
-    const auto        at_boundary = boundary_vertices(cells, n_vertices);
     std::vector<char> is_surface(n_vertices, 0);
     for (const auto &q : quads)
       for (const unsigned int v : q.v)
@@ -623,13 +624,7 @@ namespace sulcus
       0.05, *std::min_element(jacobian_before.begin(), jacobian_before.end()));
     std::vector<double> quad_before(quads.size());
     for (unsigned int i = 0; i < quads.size(); ++i)
-    {
-      std::array<Point<3>, 4> p;
-      for (unsigned int k = 0; k < 4; ++k)
-        p[k] = vertices[quads[i].v[k]];
-      quad_before[i] = quad_scaled_jacobian(
-        p, quads[i].right_handed ? quads[i].area : -quads[i].area);
-    }
+      quad_before[i] = quad_scaled_jacobian(quads[i], vertices);
 
     // Every inner vertex within reach of the surface: the surface vertices
     // of its closest triangle, the barycentric weights of the closest
@@ -724,11 +719,7 @@ namespace sulcus
       }
       for (unsigned int i = 0; i < quads.size(); ++i)
       {
-        std::array<Point<3>, 4> p;
-        for (unsigned int k = 0; k < 4; ++k)
-          p[k] = moved[quads[i].v[k]];
-        const double j = quad_scaled_jacobian(
-          p, quads[i].right_handed ? quads[i].area : -quads[i].area);
+        const double j = quad_scaled_jacobian(quads[i], moved);
         // A quad that came folded from the surface mesh counts only if the
         // shrink made it much worse.
         const double before = quad_before[i];
