@@ -2,7 +2,7 @@
  * sulcus: grow a two-layer brain through the folding instability.
  *
  *   sulcus [--print-parameters] [--validate] [--mesh-only] [--output-dir DIR]
- *          FILE.prm
+ *          [--resume DIR] [--stop-after-step N] FILE.prm
  *
  * Exit codes: 0 done, 2 bad input (one line "sulcus: error: FILE:LINE: ..."),
  * 3 numerical failure after writing the last good state, 1 internal error.
@@ -35,7 +35,23 @@ namespace
     bool        mesh_only        = false;
     std::string output_dir;
     std::string file;
+    RunOptions  run;
   };
+
+  const char *const usage
+    = "usage: sulcus [--print-parameters] [--validate] [--mesh-only] "
+      "[--output-dir DIR] [--resume DIR] [--stop-after-step N] FILE.prm";
+
+  /** The value of option argv[i] (which must have one), advancing i. */
+  std::string
+  option_value(const int argc, char **argv, int &i, const std::string &what)
+  {
+    if (i + 1 >= argc)
+      throw InputError("<command line>",
+                       0,
+                       std::string(argv[i]) + " needs " + what);
+    return argv[++i];
+  }
 
   CommandLine
   parse_command_line(const int argc, char **argv)
@@ -51,20 +67,22 @@ namespace
       else if (a == "--mesh-only")
         cl.mesh_only = true;
       else if (a == "--output-dir")
+        cl.output_dir = option_value(argc, argv, i, "DIR");
+      else if (a == "--resume")
+        cl.run.resume = option_value(argc, argv, i, "DIR");
+      else if (a == "--stop-after-step")
       {
-        if (i + 1 >= argc)
-          throw InputError("<command line>", 0, "--output-dir needs DIR");
-        cl.output_dir = argv[++i];
+        const std::string n = option_value(argc, argv, i, "N");
+        if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos
+            || n.size() > 9 || std::stoul(n) == 0)
+          throw InputError("<command line>",
+                           0,
+                           "--stop-after-step needs a step number >= 1, not '"
+                             + n + "'");
+        cl.run.stop_after_step = std::stoul(n);
       }
       else if (a == "--help" || a == "-h")
-      {
-        cl.print_parameters = false;
-        cl.file.clear();
-        throw InputError("<command line>",
-                         0,
-                         "usage: sulcus [--print-parameters] [--validate] "
-                         "[--mesh-only] [--output-dir DIR] FILE.prm");
-      }
+        throw InputError("<command line>", 0, usage);
       else if (!a.empty() && a[0] == '-')
         throw InputError("<command line>", 0, "unknown option '" + a + "'");
       else if (cl.file.empty())
@@ -78,9 +96,7 @@ namespace
     if (cl.file.empty() && !cl.print_parameters)
       throw InputError("<command line>",
                        0,
-                       "no parameter file given; usage: sulcus "
-                       "[--print-parameters] [--validate] [--mesh-only] "
-                       "[--output-dir DIR] FILE.prm");
+                       std::string("no parameter file given; ") + usage);
     return cl;
   }
 
@@ -115,7 +131,7 @@ namespace
           std::filesystem::create_directories(output_dir);
           std::ofstream used(output_dir + "/parameters.prm");
           prm.print_parameters(used, ParameterHandler::ShortPRM);
-          screen.open_file(output_dir + "/log.txt");
+          screen.open_file(output_dir + "/log.txt", !cl.run.resume.empty());
         }
         MPI_Barrier(MPI_COMM_WORLD);
         if (cl.validate)
@@ -123,7 +139,7 @@ namespace
         else if (cl.mesh_only)
           simulator.write_mesh();
         else
-          failure = simulator.run();
+          failure = simulator.run(cl.run);
       }
       catch (const InputError &)
       {

@@ -18,6 +18,16 @@
 #               refinements" and write, for each, the last row of the
 #               columns and the observed orders log2(e_coarse / e_fine) of
 #               the columns whose name ends in _error (a convergence table)
+#   restart = K   run the case straight through, then again stopped after
+#               step K (--stop-after-step K) and resumed from its
+#               checkpoint (--resume); the output says whether the resumed
+#               statistics.csv equals the straight one (all but
+#               wall_time_s): identical, or equal to 1e-9 relative (an
+#               adapted mesh read back numbers its cells in another order:
+#               sums in another order), then holds the resumed run's
+#               output as usual. The case must write a checkpoint at step
+#               K in both runs (Checkpoint/Steps between checkpoints), since
+#               a checkpoint rebuilds the contact lists and the system.
 # The output holds the exit code, the error line (with the directory of the
 # case removed), and statistics.csv with numbers rounded to 9 significant
 # digits and |x| < 1e-10 written as 0, so that it is deterministic.
@@ -32,17 +42,34 @@ columns=$(key columns)
 refinements=$(key refinements)
 screen=$(key screen)
 options=$(key options)
+restart=$(key restart)
+
+# The straight run and the stopped one of a restart case (every rank runs
+# them; the resumed run is the case's own run below).
+# Only rank 0 keeps the logs ($1 and $2).
+restart_runs() {
+  [ -z "$restart" ] && return 0
+  "$exe" $options --output-dir straight "$prm" > "$1" 2>&1 &&
+  "$exe" $options --output-dir results --stop-after-step "$restart" "$prm" \
+    > "$2" 2>&1
+}
+resume=
+[ -n "$restart" ] && resume="--resume results"
 
 # The MPI rank of this process (Open MPI, PMIx or MPICH); sulcus started
 # from here joins the same MPI job.
 rank=${OMPI_COMM_WORLD_RANK:-${PMIX_RANK:-${PMI_RANK:-0}}}
 if [ "$rank" != 0 ]; then
-  "$exe" $options --output-dir results "$prm" > /dev/null 2>&1
+  restart_runs /dev/null /dev/null || exit 1
+  "$exe" $options $resume --output-dir results "$prm" > /dev/null 2>&1
   [ "$?" = "$expect" ] && exit 0
   exit 1
 fi
 
-rm -rf results output
+rm -rf results straight output
+restart_runs straight.log stopped.log || {
+  echo "the straight or the stopped run of the restart case failed:"
+  cat straight.log stopped.log 2> /dev/null; exit 1; }
 
 # A convergence table: one run per refinement level.
 if [ -n "$refinements" ]; then
@@ -81,12 +108,42 @@ if [ -n "$refinements" ]; then
   exit 0
 fi
 
-"$exe" $options --output-dir results "$prm" > screen.log 2>&1
+"$exe" $options $resume --output-dir results "$prm" > screen.log 2>&1
 code=$?
 
 dir=$(dirname "$prm")/
 {
   echo "exit code $code"
+  if [ -n "$restart" ]; then
+    # Column by name, so that the comparison does not depend on the order.
+    strip() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i)
+                                   if ($i == "wall_time_s") w = i }
+                       { line = ""
+                         for (i = 1; i <= NF; ++i) if (i != w)
+                           line = line "," $i
+                         print line }' "$1"; }
+    strip straight/statistics.csv > straight.csv
+    strip results/statistics.csv > resumed.csv
+    if cmp -s straight.csv resumed.csv; then
+      echo "resumed after step $restart: statistics identical to the" \
+        "straight run ($(($(wc -l < resumed.csv) - 1)) rows)"
+    elif paste -d '|' straight.csv resumed.csv | awk -F'|' '
+        { n = split($1, a, ","); m = split($2, b, ",")
+          if (n != m) exit 1
+          for (i = 1; i <= n; ++i) if (a[i] != b[i]) {
+            x = a[i] + 0; y = b[i] + 0
+            s = (x < 0 ? -x : x) > (y < 0 ? -y : y) ? x : y
+            d = x - y
+            if ((d < 0 ? -d : d) > 1e-9 * (s < 0 ? -s : s)) exit 1 } }'
+    then
+      echo "resumed after step $restart: statistics equal to the straight" \
+        "run to 1e-9 relative ($(($(wc -l < resumed.csv) - 1)) rows)"
+    else
+      echo "resumed after step $restart: statistics differ from the" \
+        "straight run:"
+      diff straight.csv resumed.csv | head -n 20
+    fi
+  fi
   grep '^sulcus: error:' screen.log | sed "s|$dir||g"
   if [ -n "$screen" ]; then
     grep -E "$screen" screen.log | grep -v 'timing' | sed "s|$dir||g"

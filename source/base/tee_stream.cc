@@ -56,9 +56,9 @@ namespace sulcus
 
 
   void
-  TeeStream::open_file(const std::string &filename)
+  TeeStream::open_file(const std::string &filename, const bool append)
   {
-    file.open(filename);
+    file.open(filename, append ? std::ios::app : std::ios::trunc);
     buffer.second = file ? file.rdbuf() : nullptr;
   }
 } // namespace sulcus

@@ -447,6 +447,26 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  Model<dim>::save_state(CheckpointRecord &record) const
+  {
+    for (const auto &term : term_list)
+      term->save_state(record, "term." + term->name() + ".");
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::load_state(const CheckpointRecord &record)
+  {
+    for (const auto &term : term_list)
+      term->load_state(record, "term." + term->name() + ".");
+  }
+
+
+
+  template <int dim>
   const std::vector<std::unique_ptr<Term<dim>>> &
   Model<dim>::terms() const
   {

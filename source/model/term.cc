@@ -173,6 +173,22 @@ namespace sulcus
 
 
 
+  template <int dim>
+  void
+  Term<dim>::save_state(CheckpointRecord &, const std::string &) const
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  Term<dim>::load_state(const CheckpointRecord &, const std::string &)
+  {
+  }
+
+
+
   template class Term<2>;
   template class Term<3>;
 } // namespace sulcus

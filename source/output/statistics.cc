@@ -1,3 +1,4 @@
+#include <sulcus/base/record_file.h>
 #include <sulcus/output/statistics.h>
 
 #include <algorithm>
@@ -40,18 +41,17 @@ namespace sulcus
 
 
   void
-  Statistics::open(const std::string &filename, const bool active)
+  Statistics::open(const std::string &filename,
+                   const bool         active,
+                   const bool         resumed)
   {
     is_active = active;
     if (!is_active)
       return;
-    out.open(filename);
-    if (!out)
-      throw std::runtime_error("cannot write " + filename);
-    const auto &c = columns();
-    for (unsigned int i = 0; i < c.size(); ++i)
-      out << (i == 0 ? "" : ",") << c[i];
-    out << '\n';
+    std::string header;
+    for (const auto &name : columns())
+      header += (header.empty() ? "" : ",") + name;
+    open_record_file(out, filename, header, resumed);
   }
 
 

@@ -49,4 +49,24 @@ namespace sulcus
         next += interval;
     return dealii::Utilities::int_to_string(counter++, 5);
   }
+
+
+
+  void
+  OutputSchedule::save_state(CheckpointRecord  &record,
+                             const std::string &prefix) const
+  {
+    record.set(prefix + "next", next);
+    record.set(prefix + "counter", counter);
+  }
+
+
+
+  void
+  OutputSchedule::load_state(const CheckpointRecord &record,
+                             const std::string      &prefix)
+  {
+    next    = record.number(prefix + "next");
+    counter = record.count(prefix + "counter");
+  }
 } // namespace sulcus

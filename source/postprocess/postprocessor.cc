@@ -129,6 +129,22 @@ namespace sulcus
 
 
 
+  template <int dim>
+  void
+  Postprocessor<dim>::save_state(CheckpointRecord &, const std::string &) const
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  Postprocessor<dim>::load_state(const CheckpointRecord &, const std::string &)
+  {
+  }
+
+
+
   template class PostprocessAccess<2>;
   template class PostprocessAccess<3>;
   template class Postprocessor<2>;

@@ -17,6 +17,7 @@ namespace sulcus
     for (const auto &entry : PluginList<Postprocessor<dim>>::entries())
     {
       list.push_back(entry.create());
+      names.push_back(entry.name);
       list.back()->parse_parameters(prm);
     }
   }
@@ -28,10 +29,15 @@ namespace sulcus
   PostprocessorList<dim>::initialize(PostprocessAccess<dim> &access)
   {
     std::vector<std::unique_ptr<Postprocessor<dim>>> enabled;
-    for (auto &p : list)
-      if (p->enabled(access))
-        enabled.push_back(std::move(p));
-    list = std::move(enabled);
+    std::vector<std::string>                         enabled_names;
+    for (unsigned int i = 0; i < list.size(); ++i)
+      if (list[i]->enabled(access))
+      {
+        enabled.push_back(std::move(list[i]));
+        enabled_names.push_back(names[i]);
+      }
+    list  = std::move(enabled);
+    names = std::move(enabled_names);
   }
 
 
@@ -50,6 +56,26 @@ namespace sulcus
     if (!row.empty())
       statistics.add_row(row);
     return row;
+  }
+
+
+
+  template <int dim>
+  void
+  PostprocessorList<dim>::save_state(CheckpointRecord &record) const
+  {
+    for (unsigned int i = 0; i < list.size(); ++i)
+      list[i]->save_state(record, "postprocessor." + names[i] + ".");
+  }
+
+
+
+  template <int dim>
+  void
+  PostprocessorList<dim>::load_state(const CheckpointRecord &record)
+  {
+    for (unsigned int i = 0; i < list.size(); ++i)
+      list[i]->load_state(record, "postprocessor." + names[i] + ".");
   }
 
 

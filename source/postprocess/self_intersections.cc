@@ -71,6 +71,20 @@ namespace sulcus
       }
     }
 
+    void
+    save_state(CheckpointRecord  &record,
+               const std::string &prefix) const override
+    {
+      record.set(prefix + "touched", touched ? 1. : 0.);
+    }
+
+    void
+    load_state(const CheckpointRecord &record,
+               const std::string      &prefix) override
+    {
+      touched = record.count(prefix + "touched") > 0;
+    }
+
   private:
     bool touched = false;
   };

@@ -45,6 +45,32 @@ namespace sulcus
             const StepInfo         &info,
             StatisticsRow &) override;
 
+    /** The schedule, and the times of the files the .pvd lists. */
+    void
+    save_state(CheckpointRecord  &record,
+               const std::string &prefix) const override
+    {
+      FileOutput<dim>::save_state(record, prefix);
+      std::vector<double> times;
+      for (const auto &r : records)
+        times.push_back(r.first);
+      record.set(prefix + "record_times", times);
+    }
+
+    void
+    load_state(const CheckpointRecord &record,
+               const std::string      &prefix) override
+    {
+      FileOutput<dim>::load_state(record, prefix);
+      records.clear();
+      // File k is record k: every call of execute() writes one.
+      for (const double t : record.numbers(prefix + "record_times"))
+        records.emplace_back(t,
+                             "solution-"
+                               + Utilities::int_to_string(records.size(), 5)
+                               + ".pvtu");
+    }
+
   private:
     std::vector<std::pair<double, std::string>> records;
   };

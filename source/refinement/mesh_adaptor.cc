@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/base/record_file.h>
 #include <sulcus/model/discretisation.h>
 #include <sulcus/model/model.h>
 #include <sulcus/refinement/mesh_adaptor.h>
@@ -23,7 +24,8 @@ namespace sulcus
                                 std::function<void()>       rebuild,
                                 const std::string          &output_directory,
                                 TimerOutput                &timer,
-                                const ConditionalOStream   &pcout)
+                                const ConditionalOStream   &pcout,
+                                const bool                  resumed)
       : prm(parameters)
       , disc(discretisation)
       , model(model)
@@ -37,13 +39,12 @@ namespace sulcus
                                        : parameters.minimum_level))
   {
     if (Utilities::MPI::this_mpi_process(disc.comm) == 0)
-    {
-      log.open(output_directory + "/adaptation.csv");
-      log << "t,cells_before,cells_after,dofs_before,dofs_after,"
-             "energy_before,energy_transferred,energy_equilibrated,"
-             "newton_iterations,min_cells_across_h"
-          << std::endl;
-    }
+      open_record_file(log,
+                       output_directory + "/adaptation.csv",
+                       "t,cells_before,cells_after,dofs_before,dofs_after,"
+                       "energy_before,energy_transferred,energy_equilibrated,"
+                       "newton_iterations,min_cells_across_h",
+                       resumed);
   }
 
 
@@ -224,6 +225,24 @@ namespace sulcus
           << q.transferred_energy << ',' << q.equilibrated_energy << ','
           << q.newton_iterations << ',' << across << std::endl;
     return true;
+  }
+
+
+
+  template <int dim>
+  void
+  MeshAdaptor<dim>::save_state(CheckpointRecord &record) const
+  {
+    record.set("adaptor.steps_since", steps_since);
+  }
+
+
+
+  template <int dim>
+  void
+  MeshAdaptor<dim>::load_state(const CheckpointRecord &record)
+  {
+    steps_since = record.count("adaptor.steps_since");
   }
 
 

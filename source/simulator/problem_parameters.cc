@@ -38,6 +38,7 @@ namespace sulcus
     OutputSchedule::declare_parameters(prm);
     PostprocessorList<2>::declare_parameters(prm);
     RefinementParameters::declare_parameters(prm);
+    CheckpointParameters::declare_parameters(prm);
   }
 
 
@@ -70,5 +71,6 @@ namespace sulcus
     initial_refinement.parse_parameters(prm);
     profile.parse_parameters(prm);
     adaptivity.parse_parameters(prm);
+    checkpoint.parse_parameters(prm);
   }
 } // namespace sulcus

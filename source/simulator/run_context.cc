@@ -18,9 +18,10 @@ namespace sulcus
   double
   RunContext::wall_time() const
   {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now()
-                                         - start)
-      .count();
+    return offset
+           + std::chrono::duration<double>(std::chrono::steady_clock::now()
+                                           - start)
+               .count();
   }
 
 
@@ -28,7 +29,16 @@ namespace sulcus
   void
   RunContext::restart_clock()
   {
-    start = std::chrono::steady_clock::now();
+    start  = std::chrono::steady_clock::now();
+    offset = 0.;
+  }
+
+
+
+  void
+  RunContext::add_to_clock(const double seconds)
+  {
+    offset += seconds;
   }
 
 

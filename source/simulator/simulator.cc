@@ -2,6 +2,7 @@
 
 #include <sulcus/base/input_error.h>
 #include <sulcus/geometry/scene.h>
+#include <sulcus/simulator/checkpoint.h>
 #include <sulcus/simulator/simulator.h>
 #include <sulcus/solver/time_integrator.h>
 
@@ -87,11 +88,30 @@ namespace sulcus
 
   template <int dim>
   std::string
-  Simulator<dim>::run()
+  Simulator<dim>::run(const RunOptions &options)
   {
     context.restart_clock();
-    Statistics   statistics;
-    unsigned int step = 0;
+    Statistics         statistics;
+    unsigned int       step = 0;
+    CheckpointSchedule checkpoints(parameters.checkpoint,
+                                   options.stop_after_step);
+    // The stage to resume in, and its checkpoint.
+    unsigned int     first = 0;
+    std::string      directory;
+    CheckpointRecord record;
+    if (!options.resume.empty())
+    {
+      directory = find_checkpoint(options.resume);
+      record = CheckpointRecord::read(directory + "/" + checkpoint_record_name);
+      first  = record.count("stage.index");
+      step   = record.count("stage.step");
+      if (first >= stages.size())
+        throw InputError(directory + "/" + checkpoint_record_name,
+                         0,
+                         "the checkpoint is of stage " + std::to_string(first)
+                           + ", the parameter file has "
+                           + std::to_string(stages.size()) + " stage(s)");
+    }
     for (unsigned int k = 0; k < stages.size(); ++k)
     {
       if (k > 0)
@@ -101,15 +121,28 @@ namespace sulcus
         current
           = std::make_unique<Stage<dim>>(k, stages[k], std::move(*current));
       }
-      current->build();
+      if (k < first)
+        continue;
+      if (k == first && !directory.empty())
+        current->resume(directory, record);
+      else
+        current->build();
       // Opened once the first mesh exists: a mesh the import refuses
       // leaves no statistics behind.
-      if (k == 0)
+      if (k == first)
         statistics.open(context.output_directory + "/statistics.csv",
-                        context.is_root());
-      const std::string failure = current->run(statistics, step);
+                        context.is_root(),
+                        !directory.empty());
+      const std::string failure = current->run(statistics, step, &checkpoints);
       if (!failure.empty())
         return failure;
+      if (current->stopped())
+      {
+        context.pcout << "sulcus: stopped after step " << step
+                      << " as asked; continue with --resume "
+                      << context.output_directory << std::endl;
+        return std::string();
+      }
     }
     context.timer.print_summary();
     return std::string();

@@ -4,14 +4,17 @@
 #include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/model/discretisation.h>
+#include <sulcus/output/checkpoint_mesh.h>
 #include <sulcus/postprocess/postprocessor_list.h>
 #include <sulcus/refinement/mesh_adaptor.h>
+#include <sulcus/simulator/checkpoint.h>
 #include <sulcus/simulator/problem_parameters.h>
 #include <sulcus/simulator/run_context.h>
 #include <sulcus/simulator/stage.h>
 #include <sulcus/solver/time_integrator.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -29,6 +32,30 @@ namespace sulcus
       o << s / 3600 << ':' << std::setw(2) << std::setfill('0') << (s / 60) % 60
         << ':' << std::setw(2) << std::setfill('0') << s % 60;
       return o.str();
+    }
+    namespace fs = std::filesystem;
+
+    /** Copy the CSV records (statistics.csv, ...) from @p from to @p to. */
+    void
+    copy_records(const fs::path &from, const fs::path &to)
+    {
+      for (const auto &entry : fs::directory_iterator(from))
+        if (entry.is_regular_file() && entry.path().extension() == ".csv")
+          fs::copy_file(entry.path(),
+                        to / entry.path().filename(),
+                        fs::copy_options::overwrite_existing);
+    }
+
+    /** Whether two fingerprints agree to round-off. */
+    bool
+    same_fingerprint(const std::vector<double> &a, const std::vector<double> &b)
+    {
+      if (a.size() != b.size())
+        return false;
+      for (unsigned int i = 0; i < a.size(); ++i)
+        if (std::abs(a[i] - b[i]) > 1e-10 * std::max(1., std::abs(a[i])))
+          return false;
+      return true;
     }
   } // namespace
 
@@ -75,6 +102,7 @@ namespace sulcus
       , t(previous.t)
       , t_end(description.end_time)
       , state(previous.state)
+      , coarse_print(std::move(previous.coarse_print))
   {
   }
 
@@ -96,6 +124,7 @@ namespace sulcus
     {
       TimerOutput::Scope scope(context.timer, "mesh");
       scene_->create_coarse_mesh(disc->triangulation);
+      coarse_print = coarse_fingerprint();
       parameters.initial_refinement.apply(disc->triangulation,
                                           *scene_,
                                           parameters.profile.thickness(0.));
@@ -106,13 +135,35 @@ namespace sulcus
       TimerOutput::Scope scope(context.timer, "setup");
       disc->setup_dofs(*scene_);
     }
+    attach(false);
+    make_system(false);
+    if (adaptor)
+      adaptor->adapt_initial_mesh();
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::attach(const bool resumed)
+  {
     model->initialize(*disc);
-    integrator->initialize(IntegratorAccess<dim>{*disc,
-                                                 *model,
-                                                 *scene_,
-                                                 context.timer,
-                                                 context.pcout,
-                                                 context.output_directory});
+    IntegratorAccess<dim> integrator_access{*disc,
+                                            *model,
+                                            *scene_,
+                                            context.timer,
+                                            context.pcout,
+                                            context.output_directory};
+    integrator_access.resumed = resumed;
+    integrator->initialize(integrator_access);
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::make_system(const bool resumed)
+  {
     model->reinit();
     integrator->reinit();
     model->set_time(0., 0.);
@@ -159,8 +210,8 @@ namespace sulcus
         },
         context.output_directory,
         context.timer,
-        context.pcout);
-      adaptor->adapt_initial_mesh();
+        context.pcout,
+        resumed);
     }
   }
 
@@ -247,7 +298,9 @@ namespace sulcus
 
   template <int dim>
   std::string
-  Stage<dim>::run(Statistics &statistics, unsigned int &step)
+  Stage<dim>::run(Statistics         &statistics,
+                  unsigned int       &step,
+                  CheckpointSchedule *checkpoints)
   {
     const auto &growth = model->growth();
     context.pcout << "sulcus: " << dim << "D, Q" << parameters.degree << ", "
@@ -264,7 +317,7 @@ namespace sulcus
     StepInfo info;
     info.stage = index;
     double gi  = 1.;
-    if (description.start == StageDescription::Start::scene)
+    if (description.start == StageDescription::Start::scene && !resumed)
     {
       state      = integrator->start(t);
       info.step  = step;
@@ -305,6 +358,16 @@ namespace sulcus
       if (adaptor)
         adaptor->step_accepted(t, info.last_step, state.energy);
       info.report = nullptr;
+      if (checkpoints
+          && checkpoints->due(step, context.wall_time(), context.comm))
+      {
+        write_checkpoint(step, *checkpoints);
+        if (checkpoints->stops_after(step))
+        {
+          stopped_ = true;
+          return std::string();
+        }
+      }
     }
     info.step      = step;
     info.t         = t;
@@ -317,10 +380,177 @@ namespace sulcus
 
 
   template <int dim>
+  bool
+  Stage<dim>::stopped() const
+  {
+    return stopped_;
+  }
+
+
+
+  template <int dim>
   const Scene<dim> &
   Stage<dim>::scene() const
   {
     return *scene_;
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  Stage<dim>::coarse_fingerprint() const
+  {
+    const auto         &tria = disc->triangulation;
+    std::vector<double> print{static_cast<double>(tria.n_cells(0)),
+                              static_cast<double>(tria.n_vertices())};
+    print.resize(2 + dim + 1, 0.);
+    const auto &vertices = tria.get_vertices();
+    for (unsigned int v = 0; v < vertices.size(); ++v)
+    {
+      for (unsigned int c = 0; c < dim; ++c)
+        print[2 + c] += vertices[v][c];
+      // Weighted by the index, so that a reordering shows.
+      print[2 + dim] += (v + 1.) * vertices[v].norm();
+    }
+    return print;
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::write_checkpoint(const unsigned int  step,
+                               CheckpointSchedule &checkpoints)
+  {
+    TimerOutput::Scope scope(context.timer, "checkpoint");
+    const double       started = context.wall_time();
+    // Staged runs that reset the reference keep a per-point pre-strain;
+    // no stage of a parameter file makes one yet.
+    AssertThrow(!model->points().has_prestrain(),
+                ExcMessage("a checkpoint of a pre-strained stage is not "
+                           "supported"));
+    const std::string final
+      = checkpoint_directory(context.output_directory, step);
+    const std::string partial = final + ".partial";
+    if (context.is_root())
+    {
+      fs::remove_all(partial);
+      fs::create_directories(partial);
+    }
+    MPI_Barrier(context.comm);
+    save_mesh_with_fields(disc->triangulation,
+                          {{&disc->dof_handler, integrator->state_vectors()}},
+                          partial + "/mesh");
+
+    CheckpointRecord record;
+    record.set("stage.index", index);
+    record.set("stage.step", step);
+    record.set("stage.t", t);
+    record.set("stage.energy", state.energy);
+    record.set("stage.potential", state.potential);
+    record.set("stage.min_J", state.min_J);
+    record.set("stage.residual_norm", state.residual_norm);
+    record.set("stage.wall_time", started);
+    record.set("mesh.coarse", coarse_print);
+    record.set("mesh.cells", disc->triangulation.n_global_active_cells());
+    record.set("mesh.dofs", disc->dof_handler.n_dofs());
+    record.set("run.ranks", Utilities::MPI::n_mpi_processes(context.comm));
+    integrator->save_state(record);
+    model->save_state(record);
+    postprocessors->save_state(record);
+    if (adaptor)
+      adaptor->save_state(record);
+    if (context.is_root())
+    {
+      copy_records(context.output_directory, partial);
+      // The record last: a folder without it is not a checkpoint.
+      record.write(partial + "/" + checkpoint_record_name);
+      commit_checkpoint(partial, final, checkpoints.parameters().keep);
+    }
+    MPI_Barrier(context.comm);
+    checkpoints.written(context.wall_time());
+    restore(record);
+    context.pcout << "checkpoint: step " << step << ", t = " << t << ", "
+                  << final << " (" << std::setprecision(3)
+                  << context.wall_time() - started << " s)" << std::endl;
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::restore(const CheckpointRecord &record)
+  {
+    t                   = record.number("stage.t");
+    state               = Assembly();
+    state.energy        = record.number("stage.energy");
+    state.potential     = record.number("stage.potential");
+    state.min_J         = record.number("stage.min_J");
+    state.residual_norm = record.number("stage.residual_norm");
+    model->reinit();
+    integrator->reinit();
+    model->set_time(t, 0.);
+    integrator->load_state(record);
+    model->load_state(record);
+    postprocessors->load_state(record);
+    if (adaptor)
+      adaptor->load_state(record);
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::resume(const std::string      &directory,
+                     const CheckpointRecord &record)
+  {
+    resumed                  = true;
+    const std::string source = directory + "/" + checkpoint_record_name;
+    // The records as they were at the checkpoint: rows written after it
+    // (by a run that went on, or was killed) are dropped.
+    if (context.is_root())
+      copy_records(directory, context.output_directory);
+    MPI_Barrier(context.comm);
+
+    disc
+      = std::make_unique<Discretisation<dim>>(context.comm, parameters.degree);
+    {
+      TimerOutput::Scope scope(context.timer, "mesh");
+      scene_->create_coarse_mesh(disc->triangulation);
+      coarse_print = coarse_fingerprint();
+      if (!same_fingerprint(coarse_print, record.numbers("mesh.coarse")))
+        throw InputError(source,
+                         0,
+                         "the checkpoint was written on another coarse mesh "
+                         "than this parameter file makes; resume with the "
+                         "parameter file of the run that wrote it");
+      load_mesh_with_fields(disc->triangulation,
+                            {{&disc->dof_handler, integrator->state_vectors()}},
+                            directory + "/mesh",
+                            [this]()
+                            {
+                              disc->update_distance(*scene_);
+                              disc->setup_dofs(*scene_);
+                              attach(true);
+                            });
+    }
+    if (disc->triangulation.n_global_active_cells()
+        != record.count("mesh.cells"))
+      throw InputError(source,
+                       0,
+                       "the mesh read back has "
+                         + std::to_string(
+                           disc->triangulation.n_global_active_cells())
+                         + " cells, the record says "
+                         + std::to_string(record.count("mesh.cells")));
+    make_system(true);
+    restore(record);
+    context.add_to_clock(record.number("stage.wall_time"));
+    context.pcout << "sulcus: resumed from " << directory << " at step "
+                  << record.count("stage.step") << ", t = " << t << ", "
+                  << disc->triangulation.n_global_active_cells() << " cells"
+                  << std::endl;
   }
 
 

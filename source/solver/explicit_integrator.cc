@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/base/record_file.h>
 #include <sulcus/model/discretisation.h>
 #include <sulcus/solver/explicit_integrator.h>
 
@@ -50,11 +51,12 @@ namespace sulcus
     for (auto *vector : {&u, &v, &u_start, &v_start})
       a.discretisation.reinit_owned(*vector);
     if (Utilities::MPI::this_mpi_process(a.discretisation.comm) == 0)
-    {
-      csv.open(a.output_directory + "/explicit.csv");
-      csv << "t,steps,dt,stable_step,omega_max,lanczos_gap,coupling_share,"
-             "kinetic_energy,elastic_energy,kinetic_ratio,cutbacks\n";
-    }
+      open_record_file(csv,
+                       a.output_directory + "/explicit.csv",
+                       "t,steps,dt,stable_step,omega_max,lanczos_gap,"
+                       "coupling_share,kinetic_energy,elastic_energy,"
+                       "kinetic_ratio,cutbacks",
+                       a.resumed);
   }
 
 
@@ -331,6 +333,42 @@ namespace sulcus
     last_min_J  = a.min_J;
     estimate(t);
     return result;
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::save_state(CheckpointRecord &record) const
+  {
+    record.set("integrator.stable_step", stable_step);
+    record.set("integrator.estimated_at", estimated_at);
+    record.set("integrator.omega_square", omega_square);
+    record.set("integrator.omega_elastic", omega_elastic);
+    record.set("integrator.step_scale", step_scale);
+    record.set("integrator.last_gap", last_gap);
+    record.set("integrator.coupling_share", coupling_share);
+    record.set("integrator.last_min_J", last_min_J);
+    record.set("integrator.estimated_min_J", estimated_min_J);
+    record.set("integrator.last_energy", last_energy);
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::load_state(const CheckpointRecord &record)
+  {
+    stable_step     = record.number("integrator.stable_step");
+    estimated_at    = record.number("integrator.estimated_at");
+    omega_square    = record.number("integrator.omega_square");
+    omega_elastic   = record.number("integrator.omega_elastic");
+    step_scale      = record.number("integrator.step_scale");
+    last_gap        = record.number("integrator.last_gap");
+    coupling_share  = record.number("integrator.coupling_share");
+    last_min_J      = record.number("integrator.last_min_J");
+    estimated_min_J = record.number("integrator.estimated_min_J");
+    last_energy     = record.number("integrator.last_energy");
   }
 
 

@@ -73,6 +73,24 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  NewtonSolver<dim>::save_state(CheckpointRecord &record) const
+  {
+    record.set("newton.shift", shift);
+  }
+
+
+
+  template <int dim>
+  void
+  NewtonSolver<dim>::load_state(const CheckpointRecord &record)
+  {
+    shift = record.number("newton.shift");
+  }
+
+
+
+  template <int dim>
   Assembly
   NewtonSolver<dim>::assemble(const TrilinosWrappers::MPI::Vector &u,
                               const bool                           with_matrix)

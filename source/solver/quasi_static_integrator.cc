@@ -267,6 +267,32 @@ namespace sulcus
 
 
 
+  template <int dim>
+  void
+  QuasiStaticIntegrator<dim>::save_state(CheckpointRecord &record) const
+  {
+    record.set("integrator.dt", dt);
+    record.set("integrator.dt_older", dt_older);
+    record.set("integrator.steps", steps);
+    record.set("integrator.last_cutbacks", last_cutbacks);
+    newton->save_state(record);
+  }
+
+
+
+  template <int dim>
+  void
+  QuasiStaticIntegrator<dim>::load_state(const CheckpointRecord &record)
+  {
+    dt            = record.number("integrator.dt");
+    dt_older      = record.number("integrator.dt_older");
+    steps         = record.count("integrator.steps");
+    last_cutbacks = record.count("integrator.last_cutbacks");
+    newton->load_state(record);
+  }
+
+
+
   template class QuasiStaticIntegrator<2>;
   template class QuasiStaticIntegrator<3>;
 } // namespace sulcus

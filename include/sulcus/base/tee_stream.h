@@ -18,9 +18,12 @@ namespace sulcus
     /** Write to @p screen, and to @p filename once open_file() is called. */
     explicit TeeStream(std::ostream &screen);
 
-    /** Start copying to @p filename (truncated). */
+    /**
+     * Start copying to @p filename (truncated, or appended to when
+     * @p append: a resumed run keeps the log of the run it continues).
+     */
     void
-    open_file(const std::string &filename);
+    open_file(const std::string &filename, bool append = false);
 
   private:
     class Buffer : public std::streambuf

@@ -162,6 +162,13 @@ namespace sulcus
     double
     dissipated_energy() const;
 
+    /** Every term's accumulated state, under "term.<name>.". */
+    void
+    save_state(CheckpointRecord &record) const;
+
+    void
+    load_state(const CheckpointRecord &record);
+
     const std::vector<std::unique_ptr<Term<dim>>> &
     terms() const;
 

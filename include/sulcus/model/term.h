@@ -9,6 +9,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/base/plugins.h>
 
 #include <functional>
@@ -241,6 +242,18 @@ namespace sulcus
     /** Energy the term has dissipated so far (0 for conservative terms). */
     virtual double
     dissipated_energy() const;
+
+    /**
+     * Write what the term accumulates over the steps (not what reinit()
+     * rebuilds from the mesh and the state) to @p record, each key
+     * starting with @p prefix. Nothing by default.
+     */
+    virtual void
+    save_state(CheckpointRecord &record, const std::string &prefix) const;
+
+    /** Read what save_state() wrote. */
+    virtual void
+    load_state(const CheckpointRecord &record, const std::string &prefix);
   };
 } // namespace sulcus
 

@@ -25,9 +25,12 @@ namespace sulcus
     static const std::vector<std::string> &
     columns();
 
-    /** Open @p filename and write the header (only where @p active). */
+    /**
+     * Open @p filename and write the header (only where @p active); a
+     * resumed run appends to the rows its checkpoint put back.
+     */
     void
-    open(const std::string &filename, bool active);
+    open(const std::string &filename, bool active, bool resumed = false);
 
     /** Append a row; every name in @p row must be one of columns(). */
     void

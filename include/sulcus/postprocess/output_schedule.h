@@ -34,6 +34,13 @@ namespace sulcus
     std::string
     next_counter(const StepInfo &info);
 
+    /** The next output time and file number, under @p prefix. */
+    void
+    save_state(CheckpointRecord &record, const std::string &prefix) const;
+
+    void
+    load_state(const CheckpointRecord &record, const std::string &prefix);
+
   private:
     double       interval = 0.1;
     double       next     = 0.;
@@ -83,6 +90,20 @@ namespace sulcus
       prm.enter_subsection("Output");
       write = prm.get_bool(flag);
       prm.leave_subsection();
+    }
+
+    void
+    save_state(CheckpointRecord  &record,
+               const std::string &prefix) const override
+    {
+      schedule.save_state(record, prefix);
+    }
+
+    void
+    load_state(const CheckpointRecord &record,
+               const std::string      &prefix) override
+    {
+      schedule.load_state(record, prefix);
     }
 
     OutputSchedule schedule;

@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/base/plugins.h>
 #include <sulcus/output/deformed_surface.h>
 #include <sulcus/output/statistics.h>
@@ -127,6 +128,18 @@ namespace sulcus
             const StepInfo         &info,
             StatisticsRow          &row)
       = 0;
+
+    /**
+     * Write what the postprocessor carries from step to step (output
+     * counters, records of written files, whether a note was given) to
+     * @p record, each key starting with @p prefix. Nothing by default.
+     */
+    virtual void
+    save_state(CheckpointRecord &record, const std::string &prefix) const;
+
+    /** Read what save_state() wrote. */
+    virtual void
+    load_state(const CheckpointRecord &record, const std::string &prefix);
   };
 
 

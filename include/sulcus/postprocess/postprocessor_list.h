@@ -39,8 +39,17 @@ namespace sulcus
             const StepInfo         &info,
             Statistics             &statistics);
 
+    /** Every postprocessor's state, under "postprocessor.<name>.". */
+    void
+    save_state(CheckpointRecord &record) const;
+
+    void
+    load_state(const CheckpointRecord &record);
+
   private:
     std::vector<std::unique_ptr<Postprocessor<dim>>> list;
+    /** The registered name of each entry of list. */
+    std::vector<std::string> names;
   };
 } // namespace sulcus
 

@@ -4,6 +4,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/refinement/refinement_parameters.h>
 #include <sulcus/refinement/refinement_strategy.h>
 
@@ -47,7 +48,8 @@ namespace sulcus
                 std::function<void()>       rebuild,
                 const std::string          &output_directory,
                 TimerOutput                &timer,
-                const ConditionalOStream   &pcout);
+                const ConditionalOStream   &pcout,
+                bool                        resumed = false);
 
     /**
      * Refine with the layer criterion for h(0) until it holds (or the
@@ -64,6 +66,13 @@ namespace sulcus
      */
     void
     step_accepted(double t, bool last, double energy);
+
+    /** The steps counted since the last adaptation ("adaptor."). */
+    void
+    save_state(CheckpointRecord &record) const;
+
+    void
+    load_state(const CheckpointRecord &record);
 
   private:
     /** One adaptation at @p t; false if no cell was marked. */

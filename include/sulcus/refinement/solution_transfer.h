@@ -37,6 +37,25 @@ namespace sulcus
   refine_with_transfer(parallel::distributed::Triangulation<dim>  &tria,
                        const std::vector<TransferredVectors<dim>> &fields,
                        const std::function<void()>                &rebuild);
+
+  /**
+   * Copies of the vectors of @p field with the ghost entries that the
+   * cells of its DoFHandler read: what SolutionTransfer takes as input.
+   */
+  template <int dim>
+  std::vector<TrilinosWrappers::MPI::Vector>
+  ghosted_copies(const TransferredVectors<dim> &field);
+
+  /**
+   * Give the vectors of @p field what @p fill writes into vectors on the
+   * owned DoFs of its (new) DoFHandler: the output of SolutionTransfer.
+   */
+  template <int dim>
+  void
+  refill(
+    const TransferredVectors<dim> &field,
+    const std::function<void(std::vector<TrilinosWrappers::MPI::Vector *> &)>
+      &fill);
 } // namespace sulcus
 
 #endif

@@ -7,6 +7,7 @@
 #include <sulcus/geometry/initial_refinement.h>
 #include <sulcus/physics/cortical_profile.h>
 #include <sulcus/refinement/refinement_parameters.h>
+#include <sulcus/simulator/checkpoint.h>
 
 #include <string>
 
@@ -46,6 +47,7 @@ namespace sulcus
     CorticalProfile      profile;
     InitialRefinement    initial_refinement;
     RefinementParameters adaptivity;
+    CheckpointParameters checkpoint;
   };
 } // namespace sulcus
 

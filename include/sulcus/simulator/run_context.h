@@ -32,6 +32,10 @@ namespace sulcus
     void
     restart_clock();
 
+    /** Count @p seconds as already run (a run resumed from a checkpoint). */
+    void
+    add_to_clock(double seconds);
+
     /** Whether this is rank 0 (which writes the shared files). */
     bool
     is_root() const;
@@ -43,6 +47,7 @@ namespace sulcus
 
   private:
     std::chrono::steady_clock::time_point start;
+    double                                offset = 0.;
   };
 } // namespace sulcus
 

@@ -15,6 +15,18 @@
 
 namespace sulcus
 {
+  /** How a run starts and ends besides its parameter file (command line). */
+  struct RunOptions
+  {
+    /**
+     * Continue from this checkpoint, or from the newest one of this output
+     * directory (`--resume`); empty: start from the scene.
+     */
+    std::string resume;
+    /** Write a checkpoint after this accepted step and stop (0: never). */
+    unsigned int stop_after_step = 0;
+  };
+
   /**
    * The top level of a run: a sequence of stages, each starting from its
    * scene or from the previous stage's state, integrated to its end time
@@ -61,9 +73,12 @@ namespace sulcus
      * control could not recover, what went wrong (after writing the last
      * good state). It does not throw for that, so that the timers and MPI
      * can finish cleanly before the caller reports the failure.
+     * With @p options.resume the run continues from a checkpoint
+     * (Stage::resume()): the stages before its stage are skipped, and the
+     * records (statistics.csv, ...) go on from its step.
      */
     std::string
-    run();
+    run(const RunOptions &options = RunOptions());
 
     /**
      * Build the first stage's mesh and write it with the initial fields

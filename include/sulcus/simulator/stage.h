@@ -3,11 +3,13 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/model/model.h>
 #include <sulcus/output/statistics.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sulcus
 {
@@ -24,6 +26,7 @@ namespace sulcus
   template <int dim>
   class TimeIntegrator;
   struct ProblemParameters;
+  class CheckpointSchedule;
   class RunContext;
   struct StepReport;
 
@@ -84,13 +87,30 @@ namespace sulcus
     build();
 
     /**
+     * Instead of build(): the mesh, the state and the step control of the
+     * checkpoint in @p directory, whose record is @p record (doc/
+     * architecture.md, "Checkpoints"). The scene's coarse mesh must be the
+     * one the checkpoint was written on.
+     */
+    void
+    resume(const std::string &directory, const CheckpointRecord &record);
+
+    /**
      * Grow to the end time, writing statistics rows to @p statistics and
-     * counting accepted steps in @p step (over the whole run). Returns an
-     * empty string, or what went wrong if a step could not be taken (after
-     * writing the last good state).
+     * counting accepted steps in @p step (over the whole run), and
+     * checkpoints when @p checkpoints says so. Returns an empty string, or
+     * what went wrong if a step could not be taken (after writing the last
+     * good state). After the checkpoint of `--stop-after-step` it returns
+     * at once with stopped() true.
      */
     std::string
-    run(Statistics &statistics, unsigned int &step);
+    run(Statistics         &statistics,
+        unsigned int       &step,
+        CheckpointSchedule *checkpoints = nullptr);
+
+    /** Whether run() returned at the step of `--stop-after-step`. */
+    bool
+    stopped() const;
 
     /** Write the mesh with the initial fields and surface, no growth. */
     void
@@ -103,6 +123,37 @@ namespace sulcus
   private:
     void
     report_mesh() const;
+
+    /** Attach the model and the integrator to the new discretisation. */
+    void
+    attach(bool resumed);
+
+    /**
+     * The system on the mesh: model and integrator reinitialised, the
+     * postprocessors and the mesh adaptor (if adaptive) set up.
+     */
+    void
+    make_system(bool resumed);
+
+    /** Write the checkpoint of accepted @p step (collective). */
+    void
+    write_checkpoint(unsigned int step, CheckpointSchedule &checkpoints);
+
+    /**
+     * Rebuild what depends on the configuration (contact lists, sparsity
+     * pattern, preconditioner) from the state, and read every object's
+     * scalars from @p record: done after writing a checkpoint and after
+     * resuming from it, so that both runs continue from the same state.
+     */
+    void
+    restore(const CheckpointRecord &record);
+
+    /**
+     * The mesh (made by the scene, not yet refined), as numbers to compare
+     * on resume.
+     */
+    std::vector<double>
+    coarse_fingerprint() const;
 
     /** The progress line of accepted step @p step. */
     void
@@ -125,6 +176,10 @@ namespace sulcus
     double                                  t     = 0.;
     double                                  t_end = 1.;
     Assembly                                state;
+    /** coarse_fingerprint() of the stage's coarse mesh. */
+    std::vector<double> coarse_print;
+    bool                resumed  = false;
+    bool                stopped_ = false;
   };
 } // namespace sulcus
 

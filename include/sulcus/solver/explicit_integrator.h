@@ -68,6 +68,12 @@ namespace sulcus
     Reequilibration
     reequilibrate(double t) override;
 
+    void
+    save_state(CheckpointRecord &record) const override;
+
+    void
+    load_state(const CheckpointRecord &record) override;
+
   private:
     /** What integrate() did. */
     struct Leg

@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/model/model.h>
 #include <sulcus/solver/linear_solver.h>
 #include <sulcus/solver/solver_parameters.h>
@@ -62,6 +63,17 @@ namespace sulcus
      */
     void
     set_residual_scale(double scale);
+
+    /**
+     * The shift λ of the energy globalisation, which is carried from step
+     * to step, to @p record ("newton.shift"); the rest is rebuilt by
+     * reinit().
+     */
+    void
+    save_state(CheckpointRecord &record) const;
+
+    void
+    load_state(const CheckpointRecord &record);
 
     /** Assemble at @p u (residual, and the tangent if @p with_matrix). */
     Assembly

@@ -56,6 +56,12 @@ namespace sulcus
     Reequilibration
     reequilibrate(double t) override;
 
+    void
+    save_state(CheckpointRecord &record) const override;
+
+    void
+    load_state(const CheckpointRecord &record) override;
+
   private:
     /**
      * Newton at time @p t for a step of length @p step from old_solution:

@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <sulcus/base/checkpoint_record.h>
 #include <sulcus/base/plugins.h>
 #include <sulcus/model/model.h>
 
@@ -31,6 +32,12 @@ namespace sulcus
     const ConditionalOStream &pcout;
     /** Where an integrator writes its own records (explicit.csv). */
     const std::string &output_directory;
+
+    /**
+     * The run continues from a checkpoint: records are appended to (the
+     * checkpoint restored them), not started anew.
+     */
+    bool resumed = false;
   };
 
   /** What one call of TimeIntegrator::advance() did. */
@@ -137,6 +144,23 @@ namespace sulcus
     /** After the mesh changed at @p t: restore a consistent state. */
     virtual Reequilibration
     reequilibrate(double t)
+      = 0;
+
+    /**
+     * Write the integrator's own scalars (step control, the estimates it
+     * keeps) to @p record, under "integrator."; the vectors are saved as
+     * state_vectors().
+     */
+    virtual void
+    save_state(CheckpointRecord &record) const = 0;
+
+    /**
+     * Read what save_state() wrote. Called after reinit() on the restored
+     * mesh, with the vectors in place, so that a resumed run and the run
+     * that wrote the checkpoint continue from the same state.
+     */
+    virtual void
+    load_state(const CheckpointRecord &record)
       = 0;
   };
 } // namespace sulcus

@@ -135,6 +135,20 @@ namespace sulcus
       return dissipated;
     }
 
+    void
+    save_state(CheckpointRecord  &record,
+               const std::string &prefix) const override
+    {
+      record.set(prefix + "dissipated", dissipated);
+    }
+
+    void
+    load_state(const CheckpointRecord &record,
+               const std::string      &prefix) override
+    {
+      dissipated = record.number(prefix + "dissipated");
+    }
+
   private:
     const ModelAccess<dim> *access     = nullptr;
     double                  viscosity  = 0.;
