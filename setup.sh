@@ -13,7 +13,7 @@ set -eu
 top=$(cd "$(dirname "$0")" && pwd)
 build=${SULCUS_BUILD_DIR:-$top/build}
 jobs=$(nproc 2>/dev/null || echo 2)
-packages="libdeal.ii-dev libsuitesparse-dev libopenblas0-serial numdiff cmake make g++ gnuplot-nox ccache openmpi-bin"
+packages="libdeal.ii-dev libsuitesparse-dev libopenblas0-serial numdiff cmake make g++ gnuplot-nox ccache openmpi-bin hdf5-tools"
 
 install_missing() {
   missing=""

@@ -5,7 +5,7 @@
 # "# test:" comment lines say what it expects (exit code, columns to
 # compare), see run_case.sh. One folder per topic:
 #
-#   unit/        unit checks of the pieces (two executables)
+#   unit/        unit checks of the pieces (three executables)
 #   physics/     exact solutions and invariants: manufactured solutions,
 #                free growth, the flat film
 #   folding/     growth through the folding instability (2D disk, 3D
@@ -13,6 +13,7 @@
 #   adaptivity/  adaptive refinement while growing
 #   restart/     a run stopped after step K and resumed from its checkpoint
 #                equals the straight run
+#   output/      the solution files: HDF5 with XDMF, grouped VTU
 #   bad_input/   malformed parameter files: one error line, exit code 2
 #   mesh/        mesh import: each reader, each refusal, the tet-to-hex split
 #   morph/       sulcus-morph on small surfaces
@@ -39,8 +40,8 @@ add_dependencies(sulcus_morph_test_case sulcus-morph)
 set_target_properties(sulcus_morph_test_case PROPERTIES LINK_DEPENDS
   "$<TARGET_FILE:sulcus-morph>;${CMAKE_CURRENT_SOURCE_DIR}/run_morph_case.sh")
 
-foreach(_topic unit physics folding adaptivity restart bad_input mesh morph
-    shipped)
+foreach(_topic unit physics folding adaptivity restart output bad_input mesh
+    morph shipped)
   add_subdirectory(${_topic})
 endforeach()
 if(EXISTS "${SULCUS_DATA_DIR}/yin2025")

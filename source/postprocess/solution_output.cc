@@ -8,7 +8,15 @@
 #include <sulcus/postprocess/output_schedule.h>
 #include <sulcus/postprocess/postprocessor.h>
 
+#include <boost/archive/text_iarchive.hpp>
+#include <boost/archive/text_oarchive.hpp>
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 namespace sulcus
 {
@@ -16,9 +24,19 @@ namespace sulcus
    * The solution for ParaView at the output times: the displacement and,
    * as cell averages over the quadrature points, det F, the growth
    * stretch, μ, the distance to the surface, the norm of the deviatoric
-   * Cauchy stress, the MPI rank and the refinement level. One
-   * solution-NNNNN.R.vtu per rank, solution-NNNNN.pvtu and the
-   * solution.pvd record. On when `Output/Write solution`.
+   * Cauchy stress, the MPI rank and the refinement level. On when
+   * `Output/Write solution`, in one of two formats (`Output/Solution
+   * format`):
+   *
+   * - vtu: solution-NNNNN.G.vtu for each of at most `Output/Grouped files`
+   *   groups of ranks (each group writes one file together, with MPI I/O;
+   *   with no more ranks than groups that is one file per rank, G the
+   *   rank), solution-NNNNN.pvtu and the solution.pvd record;
+   * - hdf5: solution-NNNNN.h5 with the mesh and the fields of the step,
+   *   written by all ranks together (parallel HDF5), and solution.xdmf,
+   *   which lists every step for ParaView's or VisIt's XDMF reader. The
+   *   vertices of each cell are kept apart, so that the cell fields stay
+   *   constant per cell as in the VTU files.
    */
   template <int dim>
   class SolutionOutput : public FileOutput<dim>
@@ -30,14 +48,32 @@ namespace sulcus
       FileOutput<dim>::declare_flag(
         prm,
         "Write solution",
-        "The displacement and the cell fields at the output times: "
-        "solution-NNNNN.pvtu with one .vtu per rank, and solution.pvd.");
+        "The displacement and the cell fields at the output times, in the "
+        "Solution format.");
+      prm.enter_subsection("Output");
+      prm.declare_entry("Solution format",
+                        "vtu",
+                        Patterns::Selection("vtu|hdf5"),
+                        "vtu: solution-NNNNN.pvtu with its .vtu pieces and "
+                        "solution.pvd; hdf5: solution-NNNNN.h5 per output "
+                        "step and solution.xdmf.");
+      prm.declare_entry("Grouped files",
+                        "16",
+                        Patterns::Integer(0),
+                        "VTU: write each output step into at most this many "
+                        ".vtu files, each by a group of ranks together (MPI "
+                        "I/O); 0: one file per rank.");
+      prm.leave_subsection();
     }
 
     void
     parse_parameters(ParameterHandler &prm) override
     {
       this->parse_flag(prm, "Write solution");
+      prm.enter_subsection("Output");
+      hdf5   = prm.get("Solution format") == "hdf5";
+      groups = prm.get_integer("Grouped files");
+      prm.leave_subsection();
     }
 
     void
@@ -55,6 +91,16 @@ namespace sulcus
       for (const auto &r : records)
         times.push_back(r.first);
       record.set(prefix + "record_times", times);
+      // XDMFEntry is serialisable; its text archive is one line once the
+      // line breaks are spaces (its strings hold none).
+      std::ostringstream text;
+      {
+        boost::archive::text_oarchive archive(text);
+        archive << xdmf_entries;
+      }
+      std::string line = text.str();
+      std::replace(line.begin(), line.end(), '\n', ' ');
+      record.set_text(prefix + "xdmf_entries", line);
     }
 
     void
@@ -69,10 +115,32 @@ namespace sulcus
                              "solution-"
                                + Utilities::int_to_string(records.size(), 5)
                                + ".pvtu");
+      std::istringstream            text(record.text(prefix + "xdmf_entries"));
+      boost::archive::text_iarchive archive(text);
+      archive >> xdmf_entries;
     }
 
   private:
+    /** solution-NNNNN.G.vtu, .pvtu and solution.pvd. */
+    void
+    write_vtu(const DataOut<dim> &data_out,
+              const std::string  &stem,
+              const std::string  &directory,
+              MPI_Comm            comm,
+              const StepInfo     &info);
+
+    /** solution-NNNNN.h5 and solution.xdmf. */
+    void
+    write_hdf5(const DataOut<dim> &data_out,
+               const std::string  &stem,
+               const std::string  &directory,
+               MPI_Comm            comm,
+               const StepInfo     &info);
+
+    bool                                        hdf5   = false;
+    unsigned int                                groups = 16;
     std::vector<std::pair<double, std::string>> records;
+    std::vector<XDMFEntry>                      xdmf_entries;
   };
 
 
@@ -152,27 +220,78 @@ namespace sulcus
     data_out.add_data_vector(rank, "rank");
     data_out.add_data_vector(level, "level");
     data_out.build_patches(disc.mapping, disc.degree);
-    // solution-NNNNN.R.vtu per rank and solution-NNNNN.pvtu (deal.II's
-    // write_vtu_with_pvtu_record would put an underscore before the
-    // counter, and the file names are a contract).
     const std::string stem = "solution-" + counter;
     const std::string dir  = access.output_directory + "/";
+    if (hdf5)
+      write_hdf5(data_out, stem, dir, disc.comm, info);
+    else
+      write_vtu(data_out, stem, dir, disc.comm, info);
+  }
+
+
+
+  template <int dim>
+  void
+  SolutionOutput<dim>::write_vtu(const DataOut<dim> &data_out,
+                                 const std::string  &stem,
+                                 const std::string  &dir,
+                                 const MPI_Comm      comm,
+                                 const StepInfo     &info)
+  {
+    // solution-NNNNN.G.vtu per group of ranks and solution-NNNNN.pvtu
+    // (deal.II's write_vtu_with_pvtu_record would put an underscore before
+    // the counter, and the file names are a contract).
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
+    const unsigned int n_files
+      = groups == 0 ? n_ranks : std::min(groups, n_ranks);
+    const unsigned int per_file = (n_ranks + n_files - 1) / n_files;
+    const unsigned int group    = rank / per_file;
+    const std::string  piece
+      = stem + "." + Utilities::int_to_string(group) + ".vtu";
+    if (per_file == 1)
     {
-      std::ofstream piece(dir + stem + "." + Utilities::int_to_string(rank_id)
-                          + ".vtu");
-      data_out.write_vtu(piece);
+      std::ofstream out(dir + piece);
+      data_out.write_vtu(out);
+    }
+    else
+    {
+      MPI_Comm group_comm;
+      MPI_Comm_split(comm, group, rank, &group_comm);
+      data_out.write_vtu_in_parallel(dir + piece, group_comm);
+      MPI_Comm_free(&group_comm);
     }
     records.emplace_back(info.t, stem + ".pvtu");
-    if (rank_id != 0)
+    if (rank != 0)
       return;
     std::vector<std::string> pieces;
-    for (unsigned int r = 0; r < Utilities::MPI::n_mpi_processes(disc.comm);
-         ++r)
-      pieces.push_back(stem + "." + Utilities::int_to_string(r) + ".vtu");
+    for (unsigned int g = 0; g * per_file < n_ranks; ++g)
+      pieces.push_back(stem + "." + Utilities::int_to_string(g) + ".vtu");
     std::ofstream pvtu(dir + stem + ".pvtu");
     data_out.write_pvtu_record(pvtu, pieces);
     std::ofstream pvd(dir + "solution.pvd");
     DataOutBase::write_pvd_record(pvd, records);
+  }
+
+
+
+  template <int dim>
+  void
+  SolutionOutput<dim>::write_hdf5(const DataOut<dim> &data_out,
+                                  const std::string  &stem,
+                                  const std::string  &dir,
+                                  const MPI_Comm      comm,
+                                  const StepInfo     &info)
+  {
+    DataOutBase::DataOutFilter filter(
+      DataOutBase::DataOutFilterFlags(/*filter_duplicate_vertices=*/false,
+                                      /*xdmf_hdf5_output=*/true));
+    data_out.write_filtered_data(filter);
+    data_out.write_hdf5_parallel(filter, dir + stem + ".h5", comm);
+    // The XDMF file names the .h5 files relative to itself.
+    xdmf_entries.push_back(
+      data_out.create_xdmf_entry(filter, stem + ".h5", info.t, comm));
+    data_out.write_xdmf_file(xdmf_entries, dir + "solution.xdmf", comm);
   }
 } // namespace sulcus
 
