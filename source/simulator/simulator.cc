@@ -124,7 +124,11 @@ namespace sulcus
       if (k < first)
         continue;
       if (k == first && !directory.empty())
+      {
         current->resume(directory, record);
+        // The wall-time cadence counts from the checkpoint, not from 0.
+        checkpoints.written(context.wall_time());
+      }
       else
         current->build();
       // Opened once the first mesh exists: a mesh the import refuses
