@@ -29,6 +29,15 @@ endforeach()
 set(SULCUS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder with the real brain surfaces (tests skip if absent)")
 
+# The reader fuzzing of benchmarks/fuzz runs in a build of its own with
+# AddressSanitizer and UndefinedBehaviorSanitizer; any report aborts.
+option(SULCUS_SANITIZE "Compile with -fsanitize=address,undefined" OFF)
+if(SULCUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 file(GLOB_RECURSE SULCUS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
 add_library(sulcus_lib SHARED ${SULCUS_SOURCES})
@@ -80,6 +89,11 @@ deal_ii_setup_target(sulcus)
 add_executable(sulcus-morph apps/sulcus_morph.cc)
 target_link_libraries(sulcus-morph sulcus_lib)
 deal_ii_setup_target(sulcus-morph)
+
+# Mutated inputs for every reader (benchmarks/fuzz; a subset is a test).
+add_executable(sulcus-fuzz benchmarks/fuzz/fuzz_readers.cc)
+target_link_libraries(sulcus-fuzz sulcus_lib)
+deal_ii_setup_target(sulcus-fuzz)
 
 enable_testing()
 add_subdirectory(tests)

@@ -11,6 +11,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <sulcus/base/command_line.h>
 #include <sulcus/base/input_error.h>
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/base/tee_stream.h>
@@ -28,7 +29,8 @@ namespace
 {
   using namespace sulcus;
 
-  struct CommandLine
+  /** What the command line asks for. */
+  struct Invocation
   {
     bool        print_parameters = false;
     bool        validate         = false;
@@ -39,65 +41,35 @@ namespace
   };
 
   const char *const usage
-    = "usage: sulcus [--print-parameters] [--validate] [--mesh-only] "
+    = "sulcus [--print-parameters] [--validate] [--mesh-only] "
       "[--output-dir DIR] [--resume DIR] [--stop-after-step N] FILE.prm";
 
-  /** The value of option argv[i] (which must have one), advancing i. */
-  std::string
-  option_value(const int argc, char **argv, int &i, const std::string &what)
-  {
-    if (i + 1 >= argc)
-      throw InputError("<command line>",
-                       0,
-                       std::string(argv[i]) + " needs " + what);
-    return argv[++i];
-  }
-
-  CommandLine
+  /**
+   * The command line, by the same rules as sulcus-morph's (an unknown
+   * option, one given twice or without its value are errors).
+   */
+  Invocation
   parse_command_line(const int argc, char **argv)
   {
-    CommandLine cl;
-    for (int i = 1; i < argc; ++i)
+    const CommandLine cl(
+      std::vector<std::string>(argv + 1, argv + argc),
+      {"--print-parameters", "--validate", "--mesh-only", "--help"},
+      {"--output-dir", "--resume", "--stop-after-step"});
+    if (cl.has("--help"))
+      throw InputError("<command line>", 0, std::string("usage: ") + usage);
+    Invocation run;
+    run.print_parameters    = cl.has("--print-parameters");
+    run.validate            = cl.has("--validate");
+    run.mesh_only           = cl.has("--mesh-only");
+    run.output_dir          = cl.value("--output-dir", "");
+    run.run.resume          = cl.value("--resume", "");
+    run.run.stop_after_step = cl.integer("--stop-after-step", 0, 1, 999999999);
+    if (!run.print_parameters)
     {
-      const std::string a = argv[i];
-      if (a == "--print-parameters")
-        cl.print_parameters = true;
-      else if (a == "--validate")
-        cl.validate = true;
-      else if (a == "--mesh-only")
-        cl.mesh_only = true;
-      else if (a == "--output-dir")
-        cl.output_dir = option_value(argc, argv, i, "DIR");
-      else if (a == "--resume")
-        cl.run.resume = option_value(argc, argv, i, "DIR");
-      else if (a == "--stop-after-step")
-      {
-        const std::string n = option_value(argc, argv, i, "N");
-        if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos
-            || n.size() > 9 || std::stoul(n) == 0)
-          throw InputError("<command line>",
-                           0,
-                           "--stop-after-step needs a step number >= 1, not '"
-                             + n + "'");
-        cl.run.stop_after_step = std::stoul(n);
-      }
-      else if (a == "--help" || a == "-h")
-        throw InputError("<command line>", 0, usage);
-      else if (!a.empty() && a[0] == '-')
-        throw InputError("<command line>", 0, "unknown option '" + a + "'");
-      else if (cl.file.empty())
-        cl.file = a;
-      else
-        throw InputError("<command line>",
-                         0,
-                         "more than one parameter file given ('" + cl.file
-                           + "' and '" + a + "')");
+      cl.expect_positional(1, usage);
+      run.file = cl.positional().front();
     }
-    if (cl.file.empty() && !cl.print_parameters)
-      throw InputError("<command line>",
-                       0,
-                       std::string("no parameter file given; ") + usage);
-    return cl;
+    return run;
   }
 
   /**
@@ -111,7 +83,7 @@ namespace
   void
   run_simulator(const ProblemParameters &parameters,
                 ParameterHandler        &prm,
-                const CommandLine       &cl,
+                const Invocation        &cl,
                 const std::string       &output_dir,
                 const bool               root,
                 std::string             &failure)
@@ -163,7 +135,7 @@ namespace
   void
   run(const ProblemParameters &parameters,
       ParameterHandler        &prm,
-      const CommandLine       &cl,
+      const Invocation        &cl,
       const std::string       &output_dir,
       const bool               root)
   {
@@ -189,7 +161,7 @@ main(int argc, char **argv)
   ProblemParameters::declare_moved_parameters(reader);
   try
   {
-    const CommandLine cl = parse_command_line(argc, argv);
+    const Invocation cl = parse_command_line(argc, argv);
     if (cl.print_parameters)
     {
       if (root)

@@ -17,35 +17,36 @@
 #   bad_input/   malformed parameter files: one error line, exit code 2
 #   mesh/        mesh import: each reader, each refusal, the tet-to-hex split
 #   morph/       sulcus-morph on small surfaces
-#   data/        both programs on the real brain surfaces (SULCUS_DATA_DIR)
+#   fuzz/        mutated inputs for every reader (a short run of
+#                benchmarks/fuzz, see there), run like a morph/ case
+#   data/        sulcus-morph on the real brain surfaces (SULCUS_DATA_DIR)
+#   brain/       sulcus on a real brain surface, imported end to end
 #   shipped/     every parameter_files/*.prm passes --validate, every
 #                parameter is documented (plain CTest)
-add_executable(sulcus_test_case run_case_main.cc)
-target_compile_definitions(sulcus_test_case PRIVATE
-  SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh"
-  SULCUS_EXECUTABLE="$<TARGET_FILE:sulcus>"
-  SULCUS_DATA_DIR="${SULCUS_DATA_DIR}")
-add_dependencies(sulcus_test_case sulcus)
-# The harness reruns a case when its TEST_TARGET changes: relink the
-# launcher whenever the simulator or the runner script does.
-set_target_properties(sulcus_test_case PROPERTIES LINK_DEPENDS
-  "$<TARGET_FILE:sulcus>;${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh")
-
-add_executable(sulcus_morph_test_case run_case_main.cc)
-target_compile_definitions(sulcus_morph_test_case PRIVATE
-  SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/run_morph_case.sh"
-  SULCUS_EXECUTABLE="$<TARGET_FILE:sulcus-morph>"
-  SULCUS_DATA_DIR="${SULCUS_DATA_DIR}")
-add_dependencies(sulcus_morph_test_case sulcus-morph)
-set_target_properties(sulcus_morph_test_case PROPERTIES LINK_DEPENDS
-  "$<TARGET_FILE:sulcus-morph>;${CMAKE_CURRENT_SOURCE_DIR}/run_morph_case.sh")
+# The TEST_TARGET of a folder of cases: runs RUNNER with the executable
+# TARGET. The harness reruns a case when its TEST_TARGET changes: the
+# launcher is relinked whenever the executable or the runner script is.
+function(sulcus_case_launcher _name _runner _target)
+  add_executable(${_name} run_case_main.cc)
+  target_compile_definitions(${_name} PRIVATE
+    SULCUS_RUN_CASE="${CMAKE_CURRENT_SOURCE_DIR}/${_runner}"
+    SULCUS_EXECUTABLE="$<TARGET_FILE:${_target}>"
+    SULCUS_DATA_DIR="${SULCUS_DATA_DIR}")
+  add_dependencies(${_name} ${_target})
+  set_target_properties(${_name} PROPERTIES LINK_DEPENDS
+    "$<TARGET_FILE:${_target}>;${CMAKE_CURRENT_SOURCE_DIR}/${_runner}")
+endfunction()
+sulcus_case_launcher(sulcus_test_case run_case.sh sulcus)
+sulcus_case_launcher(sulcus_morph_test_case run_morph_case.sh sulcus-morph)
+sulcus_case_launcher(sulcus_fuzz_test_case run_morph_case.sh sulcus-fuzz)
 
 foreach(_topic unit physics folding adaptivity restart output bad_input mesh
-    morph shipped)
+    morph fuzz shipped)
   add_subdirectory(${_topic})
 endforeach()
 if(EXISTS "${SULCUS_DATA_DIR}/yin2025")
   add_subdirectory(data)
+  add_subdirectory(brain)
 else()
   message(STATUS "SULCUS_DATA_DIR (${SULCUS_DATA_DIR}) has no yin2025 "
     "folder: the tests on real brain surfaces are skipped")

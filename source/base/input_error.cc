@@ -1,13 +1,48 @@
 #include <sulcus/base/input_error.h>
 
+#include <cstdio>
+
 namespace sulcus
 {
+  namespace
+  {
+    /**
+     * @p message with its control characters escaped (\n, \xHH): a message
+     * that quotes a damaged file (an attribute with a line break in it, a
+     * binary header) must still be one line.
+     */
+    std::string
+    one_line(const std::string &message)
+    {
+      std::string line;
+      for (const char c : message)
+      {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n')
+          line += "\\n";
+        else if (c == '\t')
+          line += "\\t";
+        else if (u < 0x20 || u == 0x7f)
+        {
+          char escaped[8];
+          std::snprintf(escaped, sizeof(escaped), "\\x%02x", u);
+          line += escaped;
+        }
+        else
+          line += c;
+      }
+      return line;
+    }
+  } // namespace
+
+
+
   InputError::InputError(const std::string &entry_path,
                          const std::string &message)
-      : std::runtime_error(message)
+      : std::runtime_error(one_line(message))
       , path(entry_path)
       , line_number(0)
-      , text(message)
+      , text(one_line(message))
   {
   }
 
@@ -16,10 +51,10 @@ namespace sulcus
   InputError::InputError(const std::string &file,
                          const unsigned int line,
                          const std::string &message)
-      : std::runtime_error(message)
+      : std::runtime_error(one_line(message))
       , file_name(file)
       , line_number(line)
-      , text(message)
+      , text(one_line(message))
   {
   }
 

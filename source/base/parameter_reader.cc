@@ -3,6 +3,9 @@
 
 #include <sulcus/base/parameter_reader.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -11,6 +14,27 @@ namespace sulcus
 {
   namespace
   {
+    /**
+     * The first comma-separated number of @p value that strtod() reads in
+     * full but reports out of range, or "".
+     */
+    std::string
+    out_of_double_range(const std::string &value)
+    {
+      std::istringstream items(value);
+      for (std::string item; std::getline(items, item, ',');)
+      {
+        item      = dealii::Utilities::trim(item);
+        errno     = 0;
+        char *end = nullptr;
+        std::strtod(item.c_str(), &end);
+        if (end != item.c_str() && *end == '\0' && errno == ERANGE)
+          return item;
+      }
+      return "";
+    }
+
+
     /** "A/B/C" from a subsection stack and an entry name. */
     std::string
     join_path(const std::vector<std::string> &stack, const std::string &name)
@@ -189,6 +213,14 @@ namespace sulcus
           fail(first_line,
                "invalid value for '" + path + "': " + short_info(e));
         }
+        // Patterns::Double accepts numbers that strtod() then reports out
+        // of range (1e-320): such a value, alone or in a list, would fail
+        // only when read.
+        if (const std::string bad = out_of_double_range(value); !bad.empty())
+          fail(first_line,
+               "invalid value for '" + path + "': " + bad
+                 + " is out of the range of double precision numbers "
+                   "(2.2e-308 to 1.8e308 in magnitude)");
         entry_lines[path] = first_line;
       }
       else if (keyword == "include")

@@ -232,6 +232,24 @@ namespace sulcus
                in.line(),
                "unexpected end of file in the facet at line "
                  + std::to_string(facet_line));
+        if (facet == 0)
+        {
+          // Most often a binary STL whose header begins with "solid" and
+          // whose size does not match its facet count.
+          std::string binary;
+          if (text.size() >= 84)
+            binary
+              = "; as a binary STL, its " + std::to_string(text.size())
+                + " bytes do not match the 84 + 50 * "
+                + std::to_string(read_scalar<std::uint64_t>(
+                  text.data() + 80, Scalar::uint32, !host_is_little_endian()))
+                + " bytes of its facet count";
+          fail(file,
+               0,
+               "no facets: the file begins with 'solid' but has no "
+               "'facet' block"
+                 + binary);
+        }
         return out.finish();
       }
     } // namespace
