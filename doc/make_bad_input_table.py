@@ -10,10 +10,16 @@ for prm in sorted(glob.glob(os.path.join(top, "tests", "bad_input", "bad_*.prm")
     lines = open(prm).read().splitlines()
     comment = " ".join(l[1:].strip() for l in lines
                        if l.startswith("#") and not l.startswith("# test:"))
-    what = comment.replace("Bad input: ", "").split(". sulcus")[0]
+    what = comment.replace("Bad input: ", "").replace("Bad command line: ", "")
+    what = what.split(". sulcus")[0]
     what = what.split(". ")[0].rstrip(".")
     body = "<br>".join("`" + l.strip() + "`" for l in lines
                        if l.strip() and not l.startswith("#"))
+    # Command-line cases: the options are the bad input.
+    options = [l.split("=", 1)[1].strip() for l in lines
+               if l.startswith("# test: options")]
+    if options:
+        body = "command line: `" + options[0] + "`<br>" + body
     out = open(prm[:-4] + ".output").read().splitlines()
     error = next(l for l in out if l.startswith("sulcus: error"))
     code = out[0].replace("exit code ", "")

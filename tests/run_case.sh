@@ -28,6 +28,14 @@
 #               output as usual. The case must write a checkpoint at step
 #               K in both runs (Checkpoint/Steps between checkpoints), since
 #               a checkpoint rebuilds the contact lists and the system.
+#   scale = NAME*FACTOR,...   write column NAME multiplied by FACTOR (its
+#               header NAME*FACTOR): the harness's absolute tolerance of
+#               1e-6 would let any value below it pass, so a column that
+#               matters at that size is scaled up to be compared
+#   bound = NAME<LIMIT,...   write whether |NAME| < LIMIT in every row of
+#               statistics.csv ("holds", or "fails" with the largest):
+#               for a value that must vanish to round-off, whose digits
+#               cannot be frozen
 #   files = A B   also write these files of the output folder, each after a
 #               line "== NAME": text files as they are (but the line with
 #               the date deal.II writes into them), .h5 files as the list
@@ -48,6 +56,8 @@ screen=$(key screen)
 options=$(key options)
 restart=$(key restart)
 files=$(key files)
+scale=$(key scale)
+bound=$(key bound)
 
 # The straight run and the stopped one of a restart case (every rank runs
 # them; the resumed run is the case's own run below).
@@ -154,25 +164,51 @@ dir=$(dirname "$prm")/
     grep -E "$screen" screen.log | grep -v 'timing' | sed "s|$dir||g"
   fi
   if [ -f results/statistics.csv ]; then
-    awk -F, -v want="$columns" '
+    awk -F, -v want="$columns" -v scale="$scale" -v bound="$bound" '
       NR == 1 {
         n = split(want, w, ",")
+        ns = split(scale, sc, ",")
         for (i = 1; i <= NF; ++i) {
           keep[i] = (n == 0) ? ($i != "wall_time_s") : 0
           for (j = 1; j <= n; ++j) if ($i == w[j]) keep[i] = 1
+          factor[i] = 1
+          for (j = 1; j <= ns; ++j) {
+            split(sc[j], f, "*")
+            if ($i == f[1]) { factor[i] = f[2] + 0; name[i] = $i "*" f[2] }
+          }
+        }
+        nb = split(bound, bo, ",")
+        for (j = 1; j <= nb; ++j) {
+          split(bo[j], b, "<"); bname[j] = b[1]; blimit[j] = b[2]
+          bcol[j] = 0; largest[j] = 0
+          for (i = 1; i <= NF; ++i) if ($i == b[1]) bcol[j] = i
         }
       }
       {
         line = ""
         for (i = 1; i <= NF; ++i) if (keep[i]) {
-          v = $i
+          v = (NR == 1 && name[i] != "") ? name[i] : $i
           if (NR > 1) {
-            x = v + 0
+            x = factor[i] * v
             v = (x < 1e-10 && x > -1e-10) ? "0" : sprintf("%.9g", x)
           }
           line = line (line == "" ? "" : ",") v
         }
         print line
+        if (NR > 1)
+          for (j = 1; j <= nb; ++j) if (bcol[j]) {
+            x = $(bcol[j]) + 0; x = x < 0 ? -x : x
+            if (x > largest[j]) largest[j] = x
+          }
+      }
+      END {
+        for (j = 1; j <= nb; ++j)
+          if (!bcol[j]) print "bound " bname[j] ": no such column"
+          else if (largest[j] < blimit[j] + 0)
+            print "bound |" bname[j] "| < " blimit[j] " in every row: holds"
+          else
+            print "bound |" bname[j] "| < " blimit[j] " in every row: fails" \
+              " (largest " largest[j] ")"
       }' results/statistics.csv
   fi
   for f in $files; do

@@ -53,6 +53,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -286,9 +287,22 @@ namespace
                ParameterHandler        &prm,
                const std::string       &work)
   {
-    std::ostringstream screen;
-    Simulator<dim>     simulator(parameters, prm, work + "/run", screen);
-    simulator.rethrow_setup_error();
+    // Rethrown once the simulator (with its timer) is gone, as sulcus does.
+    std::exception_ptr error;
+    {
+      std::ostringstream screen;
+      Simulator<dim>     simulator(parameters, prm, work + "/run", screen);
+      try
+      {
+        simulator.rethrow_setup_error();
+      }
+      catch (const InputError &)
+      {
+        error = std::current_exception();
+      }
+    }
+    if (error)
+      std::rethrow_exception(error);
   }
 
   /** The parameter path; an InputError is located by the reader. */

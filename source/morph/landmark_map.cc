@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -228,14 +229,16 @@ namespace sulcus
 
 
   std::vector<LandmarkTarget>
-  landmark_targets(const TriangleMesh   &a,
-                   const LandmarkCurves &curves_a,
-                   const TriangleMesh   &b,
-                   const LandmarkCurves &curves_b,
-                   const PlanarMap      &zb,
-                   const std::string    &source,
-                   const double          pin_spacing)
+  landmark_targets(const TriangleMesh          &a,
+                   const LandmarkCurves        &curves_a,
+                   const TriangleMesh          &b,
+                   const LandmarkCurves        &curves_b,
+                   const PlanarMap             &zb,
+                   const std::string           &source,
+                   const double                 pin_spacing,
+                   std::vector<LandmarkTarget> &between)
   {
+    between.clear();
     if (curves_a.size() != curves_b.size())
       throw InputError(source,
                        0,
@@ -264,13 +267,19 @@ namespace sulcus
       const double spacing = length > 0 ? pin_spacing / length : 1;
       double       last    = -1;
       for (std::size_t i = 0; i < curves_a[k].size(); ++i)
-        if ((i == 0 || i + 1 == curves_a[k].size() || sa[i] - last >= spacing)
-            && used.insert(curves_a[k][i]).second)
+      {
+        if (!used.insert(curves_a[k][i]).second)
+          continue;
+        const LandmarkTarget t{curves_a[k][i],
+                               point_at_fraction(curves_b[k], sb, zb, sa[i])};
+        if (i == 0 || i + 1 == curves_a[k].size() || sa[i] - last >= spacing)
         {
-          targets.push_back(
-            {curves_a[k][i], point_at_fraction(curves_b[k], sb, zb, sa[i])});
+          targets.push_back(t);
           last = sa[i];
         }
+        else
+          between.push_back(t);
+      }
     }
     return targets;
   }
@@ -315,6 +324,7 @@ namespace sulcus
   register_landmarks(const TriangleMesh                &mesh,
                      const PlanarMap                   &z,
                      const std::vector<LandmarkTarget> &targets,
+                     const std::vector<LandmarkTarget> &between,
                      const RegistrationOptions         &options,
                      PlanarMap                         &aligned_domain)
   {
@@ -395,7 +405,9 @@ namespace sulcus
       if (count_flips(untangled) < count_flips(r.z))
         r.z = untangled, r.untangled_vertices = moved;
     }
-    r.landmark_error = mean_distance(r.z, targets);
+    r.landmark_error = between.empty()
+                         ? std::numeric_limits<double>::quiet_NaN()
+                         : mean_distance(r.z, between);
     r.flips          = count_flips(r.z);
     for (const auto &m : beltrami_coefficients(mesh.triangles(), domain, r.z))
     {

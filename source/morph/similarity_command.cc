@@ -195,7 +195,6 @@ namespace sulcus
     PlanarMap      za = a.map.z, zb = b.map.z;
     JsonObject     registration;
     LandmarkCurves curves_a, curves_b;
-    double         landmark_error     = 0;
     unsigned int   registration_flips = 0;
     if (cl.has("--landmarks-a"))
     {
@@ -219,14 +218,16 @@ namespace sulcus
       // Pins about every --pin-spacing mean edge lengths (default 3).
       const double edge
         = mean_edge_length(mesh_a.vertices(), mesh_a.triangles());
-      const auto targets
+      std::vector<LandmarkTarget> between;
+      const auto                  targets
         = landmark_targets(mesh_a,
                            curves_a,
                            mesh_b,
                            curves_b,
                            zb,
                            cl.value("--landmarks-a", ""),
-                           edge * cl.number("--pin-spacing", 3, 0, 1e6));
+                           edge * cl.number("--pin-spacing", 3, 0, 1e6),
+                           between);
       RegistrationOptions qc;
       qc.max_iterations
         = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
@@ -235,11 +236,12 @@ namespace sulcus
       qc.mu_cap = cl.number("--qc-cap", qc.mu_cap, 0, 0.999);
       PlanarMap          aligned;
       const Registration r
-        = register_landmarks(mesh_a, za, targets, qc, aligned);
+        = register_landmarks(mesh_a, za, targets, between, qc, aligned);
       za                 = r.z;
-      landmark_error     = r.landmark_error;
       registration_flips = r.flips;
       registration.add("landmark_vertices", unsigned(targets.size()))
+        .add("unpinned_landmark_vertices", unsigned(between.size()))
+        .add("landmark_error", r.landmark_error)
         .add("landmark_shift", std::max(shift_a, shift_b))
         .add("landmark_error_initial", r.landmark_error_initial)
         .add("landmark_error_aligned", r.landmark_error_aligned)
@@ -340,7 +342,6 @@ namespace sulcus
       .add("null_pinf", null.pinf)
       .add("null_samples", samples)
       .add("spin_test", spin_test)
-      .add("landmark_error", landmark_error)
       .add("registration", registration)
       .add("disk_a", distortion_summary(a.map, a.distortion))
       .add("disk_b", distortion_summary(b.map, b.distortion));

@@ -219,8 +219,12 @@ namespace sulcus
       {
         std::ostringstream s;
         s << "cannot grow past t = " << t << ": " << r.failure
-          << " even with dt = " << 2 * dt << " after " << consecutive
-          << " cut-backs; the last converged state is written";
+          << " even with dt = " << 2 * dt << "; one more cut-back would ";
+        if (consecutive > step_prm.max_cutbacks)
+          s << "exceed Max cutbacks (" << step_prm.max_cutbacks << ")";
+        else
+          s << "go below Minimum step (" << step_prm.minimum_step << ")";
+        s << "; the last converged state is written";
         report.failure = s.str();
         report.t       = t;
         return report;

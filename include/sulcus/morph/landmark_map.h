@@ -55,16 +55,21 @@ namespace sulcus
    * same number of curves): each vertex of a's curve goes to the point of
    * b's curve, in b's disk @p zb, at the same fraction of the curve's
    * length on the surface. Vertices are pinned about every
-   * @p pin_spacing of surface length along the curve (and at its ends).
+   * @p pin_spacing of surface length along the curve (and at its ends);
+   * the pins are returned. The landmark vertices between the pins, with
+   * their targets, go to @p between: the registration does not hold them,
+   * so their distance to the targets measures how well it matched the
+   * curves (the pins themselves end at their targets by construction).
    */
   std::vector<LandmarkTarget>
-  landmark_targets(const TriangleMesh   &a,
-                   const LandmarkCurves &curves_a,
-                   const TriangleMesh   &b,
-                   const LandmarkCurves &curves_b,
-                   const PlanarMap      &zb,
-                   const std::string    &source,
-                   double                pin_spacing);
+  landmark_targets(const TriangleMesh          &a,
+                   const LandmarkCurves        &curves_a,
+                   const TriangleMesh          &b,
+                   const LandmarkCurves        &curves_b,
+                   const PlanarMap             &zb,
+                   const std::string           &source,
+                   double                       pin_spacing,
+                   std::vector<LandmarkTarget> &between);
 
   /**
    * The disk automorphism that moves the points @p z[vertex] closest to
@@ -93,7 +98,12 @@ namespace sulcus
     PlanarMap z;
     /** The rough alignment by a disk automorphism. */
     DiskAutomorphism alignment;
-    double           landmark_error_initial = 0, landmark_error_aligned = 0,
+    /**
+     * Mean disk distances of the pins to their targets before and after
+     * the rough alignment, and of the landmark vertices between the pins
+     * at the end (NaN if there are none).
+     */
+    double landmark_error_initial = 0, landmark_error_aligned = 0,
            landmark_error   = 0;
     unsigned int iterations = 0, flips = 0, untangled_vertices = 0;
     double       mean_abs_mu = 0, max_abs_mu = 0;
@@ -111,13 +121,15 @@ namespace sulcus
    * landmarks to their targets and keeps the boundary on the circle,
    * compute the coefficient of the result, smooth it and cap |mu|, and
    * repeat until mu settles and no triangle is flipped. Landmark errors are
-   * mean distances in the disk, before alignment, after it, and at the end.
+   * mean distances in the disk: of the pins before alignment and after it,
+   * and of the unpinned landmark vertices @p between at the end.
    * @p aligned_domain receives the moving disk after the rough alignment.
    */
   Registration
   register_landmarks(const TriangleMesh                &mesh,
                      const PlanarMap                   &z,
                      const std::vector<LandmarkTarget> &targets,
+                     const std::vector<LandmarkTarget> &between,
                      const RegistrationOptions         &options,
                      PlanarMap                         &aligned_domain);
 } // namespace sulcus
