@@ -46,8 +46,49 @@ reader turns into the line where it was set.
 """ + "\n".join(rows) + """
 
 Other input errors, not in the table: a missing parameter file
-(`sulcus: error: FILE: cannot open the parameter file`), an unknown
-command-line option, two parameter files, or none.
+(`sulcus: error: FILE: cannot open the parameter file`) or none given.
+The command-line rows run the parameter file shown with those options.
+Malformed mesh and surface files are the refusals of `tests/mesh/` and
+`tests/morph/` (doc/meshes.md, doc/morphometry.md).
+
+## Fuzzing the readers (`benchmarks/fuzz`)
+
+`sulcus-fuzz` (`benchmarks/fuzz/fuzz_readers.cc`) makes mutants of valid
+inputs (`benchmarks/fuzz/seeds.txt`: one to four of bit flips, byte
+replacements, deleted, duplicated and truncated ranges, numbers replaced
+by extreme ones such as 4294967296, 1e308, 1e-320, nan, binary words
+overwritten by 0xffffffff or 0x80000000, lines swapped) and feeds each to
+its reader's whole path: the surface readers with the closed-surface
+checks, the volume readers with the orientation check and the split into
+hexahedra, the per-vertex data and landmark readers, and the parameter
+reader with the set-up of the first stage (what `sulcus --validate`
+parses). Each mutant must either be read into a consistent result (finite
+coordinates, indices in range) or be refused with one InputError line
+naming the file; anything else (another exception, a sanitizer report, a
+hang of more than 20 s) is a finding. `benchmarks/fuzz/run.sh` runs it
+in a build of its own with AddressSanitizer and
+UndefinedBehaviorSanitizer; `tests/fuzz/readers` runs 40 mutants per seed
+in the ordinary build.
+
+Findings before the fixes (early runs of the driver without sanitizers,
+300 and 3000 mutants per seed):
+
+| reader | input | what happened | fix |
+|---|---|---|---|
+| parameters | `set Viscosity = 1e-320` | accepted by `Patterns::Double`, then an internal error (exit 1) when read | `ParameterReader` refuses a number out of the double range, alone or in a list (`bad_input/bad_double_range`) |
+| parameters | `set Semi-axes = 1, 1e-320` | the same, in a list entry (3 mutants of 3000) | the same |
+| VTU | a line break inside the `compressor` attribute | the error line quoting it was two lines | control characters in any InputError are escaped (`\\n`, `\\xHH`) |
+| binary STL | a header beginning with "solid" and a size that does not match the facet count | refused, but only with "no vertices" | the message names both readings of the file |
+
+With those fixed, `benchmarks/fuzz/run.sh 10000` (10,000 mutants per
+seed, 290,000 inputs, `benchmarks/fuzz/results.csv`; the row of
+`ball_bin4.msh`, a real Gmsh 4.1 binary file added afterwards, from a
+separate run of the same build): no finding, no sanitizer report, no
+hang. 4–52 % of the mutants are still valid input (most for the
+per-vertex data and landmark files, whose values any number may replace);
+a mutant takes 0.1–0.75 ms under the sanitizers (the parameter files
+19–42 ms, most of it declaring and parsing every parameter), the slowest
+157 ms.
 """
 open(os.path.join(top, "doc", "bad_input.md"), "w").write(text)
 print(f"{len(rows)} cases")

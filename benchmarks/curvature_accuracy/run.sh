@@ -13,17 +13,24 @@ morph="$build/sulcus-morph"
 
 echo "surface,mesh,method,level,n_vertices,h,H_rms,H_rms_order,H_max,K_rms,K_rms_order,K_max,SI_rms,SI_max" \
   > "$here/results.csv"
+# One row per level: SHAPE,MESH,LABEL, then the columns of "accuracy".
+rows() { awk -v s="$1" -v m="$2" -v e="$3" '!/^#/ {
+           printf "%s,%s,%s", s, m, e
+           for (i = 1; i <= NF; ++i) printf ",%s", $i
+           printf "\n" }' >> "$here/results.csv"; }
 for shape in sphere ellipsoid torus cylinder; do
   for mesh in regular jittered marching; do
     levels=0,1,2,3,4; [ $mesh = marching ] && levels=0,1,2,3
     for method in jet2 jet3 cotangent; do
       "$morph" accuracy $shape --mesh $mesh --method $method --levels $levels \
-        | awk -v s=$shape -v m=$mesh -v e=$method '!/^#/ {
-            printf "%s,%s,%s", s, m, e
-            for (i = 1; i <= NF; ++i) printf ",%s", $i
-            printf "\n" }' >> "$here/results.csv"
+        | rows $shape $mesh $method
     done
   done
+done
+# The fit's neighbourhood on the hard case: 2 rings instead of the default 3.
+for method in jet2 jet3; do
+  "$morph" accuracy ellipsoid --mesh marching --method $method --rings 2 \
+    --levels 0,1,2,3 | rows ellipsoid marching ${method}_rings2
 done
 
 if command -v gnuplot > /dev/null; then
