@@ -81,7 +81,7 @@ Findings before the fixes (early runs of the driver without sanitizers,
 | binary STL | a header beginning with "solid" and a size that does not match the facet count | refused, but only with "no vertices" | the message names both readings of the file |
 
 With those fixed, `benchmarks/fuzz/run.sh 10000` (10,000 mutants per
-seed, 290,000 inputs, `benchmarks/fuzz/results.csv`; the row of
+seed, 300,000 inputs in all, `benchmarks/fuzz/results.csv`; the row of
 `ball_bin4.msh`, a real Gmsh 4.1 binary file added afterwards, from a
 separate run of the same build): no finding, no sanitizer report, no
 hang. 4–52 % of the mutants are still valid input (most for the
