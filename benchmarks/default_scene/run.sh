@@ -23,13 +23,8 @@ else
 fi
 {
   echo "section,calls,wall_s,per_call_ms"
-  awk -F'|' '
-    /Total wallclock time elapsed/ { t = $3; gsub(/[ s]/, "", t)
-                                     print "total,1," t "," 1000 * t }
-    NF == 6 && $3 ~ /^ *[0-9]+ *$/ {
-      s = $2; gsub(/^ +| +$/, "", s); k = $3; gsub(/ /, "", k)
-      t = $4; gsub(/[ s]/, "", t)
-      printf "%s,%s,%s,%.4g\n", s, k, t, 1000 * t / k }' "$out/log.txt"
+  awk -F'|' -f "$top/benchmarks/timer_sections.awk" "$out/log.txt" |
+    awk -F, '{ printf "%s,%s,%s,%.6g\n", $1, $2, $3, 1000 * $3 / $2 }'
   awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     { n += $(c["newton_iterations"]); b += $(c["cutbacks"]); s = NR - 2
       gi = $(c["gyrification_index"]) }

@@ -277,8 +277,7 @@ namespace
   read_as_landmarks(const std::string &file)
   {
     const unsigned int n = 1000;
-    for (const auto &curve : read_landmark_file(file, n))
-      check_indices(std::vector<std::vector<unsigned int>>{curve}, n);
+    check_indices(read_landmark_file(file, n), n);
   }
 
   template <int dim>

@@ -40,15 +40,8 @@ for case in quasi_static explicit; do
       mpirun -np "$np" "$build/sulcus" --output-dir "$work/out" \
         "$work/$case.prm" > "$work/screen.log" 2>&1 ||
         { echo "$case np=$np failed:"; tail -n 20 "$work/screen.log"; exit 1; }
-      # The timer table: "| section | calls | 1.23s | 4.5% |" and the total.
-      awk -F'|' -v c="$case" -v n="$np" -v r="$r" '
-        /Total wallclock time elapsed/ {
-          t = $3; gsub(/[ s]/, "", t); print c "," n "," r ",total,1," t }
-        NF == 6 && $3 ~ /^ *[0-9]+ *$/ {
-          s = $2; gsub(/^ +| +$/, "", s); t = $4; gsub(/[ s]/, "", t)
-          k = $3; gsub(/ /, "", k)
-          print c "," n "," r "," s "," k "," t }' "$work/screen.log" \
-        >> "$here/sections.csv"
+      awk -F'|' -f "$top/benchmarks/timer_sections.awk" "$work/screen.log" |
+        sed "s/^/$case,$np,$r,/" >> "$here/sections.csv"
       r=$((r + 1))
     done
   done

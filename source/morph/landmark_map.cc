@@ -268,11 +268,10 @@ namespace sulcus
       double       last    = -1;
       for (std::size_t i = 0; i < curves_a[k].size(); ++i)
       {
-        if (!used.insert(curves_a[k][i]).second)
-          continue;
         const LandmarkTarget t{curves_a[k][i],
                                point_at_fraction(curves_b[k], sb, zb, sa[i])};
-        if (i == 0 || i + 1 == curves_a[k].size() || sa[i] - last >= spacing)
+        if ((i == 0 || i + 1 == curves_a[k].size() || sa[i] - last >= spacing)
+            && used.insert(curves_a[k][i]).second)
         {
           targets.push_back(t);
           last = sa[i];
@@ -281,6 +280,15 @@ namespace sulcus
           between.push_back(t);
       }
     }
+    // The vertices between the pins: each once, and none that a curve pins.
+    std::set<unsigned int> listed;
+    between.erase(std::remove_if(between.begin(),
+                                 between.end(),
+                                 [&](const LandmarkTarget &t) {
+                                   return used.count(t.vertex) > 0
+                                          || !listed.insert(t.vertex).second;
+                                 }),
+                  between.end());
     return targets;
   }
 
