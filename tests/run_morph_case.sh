@@ -19,6 +19,9 @@
 #   # test: setup = SUBCOMMAND ARGS...  an earlier sulcus-morph command whose
 #                  files (in the working folder) the case reads, e.g. a
 #                  sampled analytic surface; several setup lines run in order
+#   # test: script = FILE.sh             instead of args: a shell script (in
+#                  the folder of NAME.prm) run as FILE.sh SULCUS_MORPH DATA_DIR,
+#                  for a case that compares several commands' results
 # The output holds the exit code, the error and warning lines (folders
 # removed), and standard output with a JSON object split into one member a
 # line; every number is rounded to 6 significant digits (or N), so that the
@@ -39,8 +42,13 @@ while read -r setup; do
     echo "setup command failed: $setup"; cat setup.log; exit 1
   fi
 done < setup.list
-# shellcheck disable=SC2086
-"$exe" $args > stdout.log 2> stderr.log
+script=$(key script)
+if [ -n "$script" ]; then
+  sh "$here/$script" "$exe" "$data" > stdout.log 2> stderr.log
+else
+  # shellcheck disable=SC2086
+  "$exe" $args > stdout.log 2> stderr.log
+fi
 code=$?
 
 digits=$(key digits); digits=${digits:-6}

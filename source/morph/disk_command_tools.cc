@@ -210,6 +210,65 @@ namespace sulcus
         return p;
       }
 
+      /**
+       * The disk @p mesh without its faces @p cut, made a disk again (the
+       * hole the cut leaves is filled like any other hole), and the note
+       * that says what went: the faces, their share of the area and where
+       * they were. Null if the rest is no longer a disk.
+       */
+      std::unique_ptr<TriangleMesh>
+      cut_off(const TriangleMesh              &mesh,
+              const std::vector<unsigned int> &cut,
+              const std::string               &file,
+              std::string                     &note)
+      {
+        std::vector<char>    drop(mesh.n_faces(), 0);
+        double               area = 0, total = 0;
+        dealii::Tensor<1, 3> centre;
+        const auto          &x = mesh.vertices();
+        for (const unsigned int f : cut)
+          drop[f] = 1;
+        SurfaceMesh rest{x, {}};
+        for (unsigned int f = 0; f < mesh.n_faces(); ++f)
+        {
+          const auto  &t = mesh.face(f);
+          const double a
+            = 0.5
+              * cross_product_3d(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]).norm();
+          total += a;
+          if (!drop[f])
+            rest.triangles.push_back(t);
+          else
+          {
+            area += a;
+            centre += a / 3 * (x[t[0]] + x[t[1]] + x[t[2]]);
+          }
+        }
+        TriangleMesh::Options largest;
+        largest.keep_largest_only   = true;
+        largest.repair_non_manifold = true;
+        DiskRepairReport   repair;
+        const TriangleMesh holed(rest, file, largest);
+        auto disk = std::make_unique<TriangleMesh>(make_disk(holed, repair),
+                                                   file,
+                                                   largest);
+        if (disk->n_boundary_loops() != 1 || disk->genus() != 0)
+          return nullptr;
+        if (area > 0)
+          centre /= area;
+        std::ostringstream out;
+        out << cut.size() << " faces (" << 100 * area / total
+            << " % of the area) around (" << centre[0] << ", " << centre[1]
+            << ", " << centre[2]
+            << ") cut off and their hole filled: the disk map squeezed them "
+               "below round-off (a part hanging on the rest through a "
+               "narrow neck), so their triangles folded onto each other";
+        note = out.str();
+        return disk;
+      }
+
+
+
       DiskMapOptions
       disk_map_options(const CommandLine &cl)
       {
@@ -230,14 +289,34 @@ namespace sulcus
     {
       MappedSurface m;
       m.prepared = prepare_disk(cl, file, mirror);
-      m.analysed = analyse(cl, std::move(m.prepared.mesh));
-      m.analysed.seconds.insert(m.prepared.seconds.begin(),
-                                m.prepared.seconds.end());
       for (const auto &n : m.prepared.notes)
         std::cerr << "sulcus-morph: warning: " << file << ": " << n
                   << std::endl;
-      m.map        = compute_disk_map(*m.analysed.mesh, disk_map_options(cl));
-      m.distortion = measure_distortion(*m.analysed.mesh, m.map.z);
+      // A map that folds triangles even after untangling has squeezed a
+      // part of the surface onto a point: cut that part off and map the
+      // rest again (a few times at most; fold_exit_code() reports what is
+      // left).
+      for (unsigned int round = 0;; ++round)
+      {
+        m.analysed   = analyse(cl, std::move(m.prepared.mesh));
+        m.map        = compute_disk_map(*m.analysed.mesh, disk_map_options(cl));
+        m.distortion = measure_distortion(*m.analysed.mesh, m.map.z);
+        if (m.distortion.flips == 0 || round == 3)
+          break;
+        const auto squeezed = squeezed_faces(*m.analysed.mesh, m.map.z);
+        if (squeezed.empty())
+          break;
+        std::string note;
+        auto        rest = cut_off(*m.analysed.mesh, squeezed, file, note);
+        if (!rest)
+          break;
+        std::cerr << "sulcus-morph: warning: " << file << ": " << note
+                  << std::endl;
+        m.prepared.notes.push_back(note);
+        m.prepared.mesh = std::move(rest);
+      }
+      m.analysed.seconds.insert(m.prepared.seconds.begin(),
+                                m.prepared.seconds.end());
       m.analysed.seconds["disk_map"]    = m.map.seconds_total;
       m.analysed.seconds["disk_solver"] = m.map.seconds_solver;
       m.analysed.seconds["mobius"]      = m.map.seconds_mobius;

@@ -81,6 +81,45 @@ namespace sulcus
 
 
 
+  std::vector<unsigned int>
+  squeezed_faces(const TriangleMesh &mesh,
+                 const PlanarMap    &z,
+                 const double        relative)
+  {
+    const auto         &faces = mesh.triangles();
+    std::vector<double> area(faces.size());
+    double              total = 0;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      total += std::abs(
+        area[f] = signed_area2(z[faces[f][0]], z[faces[f][1]], z[faces[f][2]]));
+    const double limit
+      = relative * total / std::max<std::size_t>(1, faces.size());
+
+    std::vector<char>         taken(faces.size(), 0);
+    std::vector<unsigned int> squeezed, front;
+    // Seeds are the flips of (nearly) zero area: a flip of a face of full
+    // size is a fold of the map, which cutting would only hide.
+    const auto tiny
+      = [&](const unsigned int f) { return !(std::abs(area[f]) > limit); };
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      if (!(area[f] > 0) && tiny(f))
+        taken[f] = 1, front.push_back(f);
+    while (!front.empty())
+    {
+      const unsigned int f = front.back();
+      front.pop_back();
+      squeezed.push_back(f);
+      for (const unsigned int v : faces[f])
+        for (auto [g, end] = mesh.vertex_faces(v); g != end; ++g)
+          if (!taken[*g] && tiny(*g))
+            taken[*g] = 1, front.push_back(*g);
+    }
+    std::sort(squeezed.begin(), squeezed.end());
+    return squeezed;
+  }
+
+
+
   DiskDistortion
   measure_distortion(const TriangleMesh &mesh, const PlanarMap &z)
   {

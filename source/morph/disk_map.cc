@@ -326,6 +326,83 @@ namespace sulcus
                                  + filled_solver->seconds_solve;
       return best;
     }
+
+
+
+    /** The vertices of the faces @p bad and their @p rings rings. */
+    std::vector<char>
+    ring_patch(const TriangleMesh              &mesh,
+               const std::vector<unsigned int> &bad,
+               const unsigned int               rings)
+    {
+      std::vector<char>         in(mesh.n_vertices(), 0);
+      std::vector<unsigned int> front;
+      for (const unsigned int f : bad)
+        for (const unsigned int v : mesh.face(f))
+          if (!in[v])
+            in[v] = 1, front.push_back(v);
+      for (unsigned int ring = 0; ring < rings && !front.empty(); ++ring)
+      {
+        std::vector<unsigned int> next;
+        for (const unsigned int v : front)
+          for (auto [w, end] = mesh.neighbours(v); w != end; ++w)
+            if (!in[*w])
+              in[*w] = 1, next.push_back(*w);
+        front.swap(next);
+      }
+      return in;
+    }
+
+
+
+    /**
+     * For each cluster of the faces @p bad (faces sharing vertices), the
+     * vertices whose image in @p z lies within (1 + @p scale) times the
+     * cluster's radius of its centre. The rim of such a patch is close to a
+     * circle in the disk, so Tutte's map of the patch embeds it once the
+     * circle is well resolved, however distorted the map is in rings.
+     */
+    std::vector<char>
+    round_patch(const TriangleMesh              &mesh,
+                const PlanarMap                 &z,
+                const std::vector<unsigned int> &bad,
+                const unsigned int               scale)
+    {
+      std::vector<char> in(mesh.n_vertices(), 0), is_bad(mesh.n_faces(), 0);
+      for (const unsigned int f : bad)
+        is_bad[f] = 1;
+      for (const unsigned int seed : bad)
+      {
+        if (is_bad[seed] != 1)
+          continue;
+        // The cluster of the seed, breadth first through shared vertices.
+        std::vector<unsigned int> cluster{seed};
+        is_bad[seed] = 2;
+        for (std::size_t i = 0; i < cluster.size(); ++i)
+          for (const unsigned int v : mesh.face(cluster[i]))
+            for (auto [g, end] = mesh.vertex_faces(v); g != end; ++g)
+              if (is_bad[*g] == 1)
+                is_bad[*g] = 2, cluster.push_back(*g);
+        Complex      centre = 0;
+        unsigned int count  = 0;
+        for (const unsigned int f : cluster)
+          for (const unsigned int v : mesh.face(f))
+            centre += z[v], ++count;
+        centre /= double(count);
+        double radius = 0;
+        for (const unsigned int f : cluster)
+          for (const unsigned int v : mesh.face(f))
+            radius = std::max(radius, std::abs(z[v] - centre));
+        radius *= 1 + scale;
+        for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+          if (std::abs(z[v] - centre) < radius)
+            in[v] = 1;
+        for (const unsigned int f : cluster)
+          for (const unsigned int v : mesh.face(f))
+            in[v] = 1;
+      }
+      return in;
+    }
   } // namespace
 
 
@@ -343,28 +420,24 @@ namespace sulcus
   untangle(const TriangleMesh              &mesh,
            PlanarMap                       &z,
            const std::vector<unsigned int> &also_fixed,
-           double                          &solver_seconds)
+           double                          &solver_seconds,
+           const bool                       thorough)
   {
     const auto  &faces = mesh.triangles();
     unsigned int moved = 0;
-    for (unsigned int attempt = 1; attempt <= 8; ++attempt)
+    // One more ring on each of the first eight attempts (most folds are
+    // untangled by then), then, if thorough, round patches in the disk of
+    // growing size: on a fine mesh a fold's rim may be hundreds of rings
+    // from a star-shaped one, and a ring's image is as distorted as the
+    // map is.
+    for (unsigned int attempt = 1; attempt <= (thorough ? 14u : 8u); ++attempt)
     {
       const auto bad = flipped_faces(faces, z);
       if (bad.empty())
         break;
-      std::vector<char> free(mesh.n_vertices(), 0);
-      for (const unsigned int f : bad)
-        for (const unsigned int v : faces[f])
-          free[v] = 1;
-      for (unsigned int ring = 0; ring < attempt; ++ring)
-      {
-        std::vector<char> grown = free;
-        for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
-          if (free[v])
-            for (auto [w, end] = mesh.neighbours(v); w != end; ++w)
-              grown[*w] = 1;
-        free.swap(grown);
-      }
+      std::vector<char> free
+        = attempt <= 8 ? ring_patch(mesh, bad, attempt)
+                       : round_patch(mesh, z, bad, 1u << (attempt - 9));
       for (const unsigned int v : also_fixed)
         free[v] = 0;
       // Solve on the patch only: the faces touching a free vertex, with
@@ -484,6 +557,11 @@ namespace sulcus
     result.seconds_solver += boundary_solver.seconds_analyse
                              + boundary_solver.seconds_factorise
                              + boundary_solver.seconds_solve;
+    // The stages untangle what a few rings can; what is left of a fold gets
+    // the round patches (the Moebius correction below keeps orientation).
+    if (!flipped_faces(mesh.triangles(), result.z).empty())
+      note_untangled(result,
+                     untangle(mesh, result.z, {}, result.seconds_solver, true));
 
     result.area_distortion_before = result.area_distortion_after
       = area_distortion(mesh, result.z);

@@ -409,7 +409,8 @@ namespace sulcus
         landmarks.push_back(t.vertex);
       PlanarMap  untangled      = r.z;
       double     solver_seconds = 0;
-      const auto moved = untangle(mesh, untangled, landmarks, solver_seconds);
+      const auto moved
+        = untangle(mesh, untangled, landmarks, solver_seconds, true);
       if (count_flips(untangled) < count_flips(r.z))
         r.z = untangled, r.untangled_vertices = moved;
     }

@@ -265,4 +265,32 @@ namespace sulcus
     s.p_value = (1 + above) / (1 + n);
     return s;
   }
+
+
+
+  double
+  distribution_distance(std::vector<double> a, std::vector<double> b)
+  {
+    if (a.empty() || b.empty())
+      return 0;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    // March through both sorted lists; between consecutive values the
+    // empirical distribution functions are constant.
+    double       distance = 0, x = std::min(a[0], b[0]);
+    std::size_t  i = 0, j = 0;
+    const double na = a.size(), nb = b.size();
+    while (i < a.size() || j < b.size())
+    {
+      const double next
+        = j == b.size() || (i < a.size() && a[i] <= b[j]) ? a[i] : b[j];
+      distance += std::abs(i / na - j / nb) * (next - x);
+      x = next;
+      while (i < a.size() && a[i] == x)
+        ++i;
+      while (j < b.size() && b[j] == x)
+        ++j;
+    }
+    return distance;
+  }
 } // namespace sulcus

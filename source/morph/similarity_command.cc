@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace sulcus
 {
@@ -127,6 +128,105 @@ namespace sulcus
       return left;
     }
 
+    /**
+     * Where each index of @p s stands in its null distribution @p samples
+     * (see significance()); @p mean receives the null means.
+     */
+    JsonObject
+    null_summary(const SimilarityIndices              &s,
+                 const std::vector<SimilarityIndices> &samples,
+                 SimilarityIndices                    &mean)
+    {
+      JsonObject summary;
+      for (const auto &[name, member] :
+           {std::pair{"s_p1", &SimilarityIndices::p1},
+            std::pair{"s_p2", &SimilarityIndices::p2},
+            std::pair{"s_pinf", &SimilarityIndices::pinf},
+            std::pair{"r", &SimilarityIndices::r}})
+      {
+        std::vector<double> values;
+        for (const auto &sample : samples)
+          values.push_back(sample.*member);
+        const Significance t = significance(s.*member, values);
+        mean.*member         = t.mean;
+        JsonObject entry;
+        entry.add("null_sd", t.sd)
+          .add("z", t.z)
+          .add("excess", t.excess)
+          .add("p_value", t.p_value);
+        summary.add(name, entry);
+      }
+      return summary;
+    }
+
+    /** What a landmark registration needs besides the two disks. */
+    struct LandmarkSetting
+    {
+      LandmarkCurves      curves_a, curves_b;
+      std::string         source;
+      double              pin_spacing = 0;
+      RegistrationOptions options;
+    };
+
+    /**
+     * The landmark null: each of B's landmark curves turned about the disk
+     * centre by its own random angle, A registered onto the scrambled
+     * curves, and the indices of the result against B's field. The
+     * registration warps A as hard as it does for the real landmarks, but
+     * towards places that do not correspond, so s above this distribution
+     * is owed to the landmarks' correspondence and not to the warp.
+     * @p folded counts the registrations left with flipped triangles.
+     */
+    std::vector<SimilarityIndices>
+    landmark_null(const LandmarkSetting     &setting,
+                  const TriangleMesh        &mesh_a,
+                  const PlanarMap           &za,
+                  const std::vector<double> &field_a,
+                  const TriangleMesh        &mesh_b,
+                  const PlanarMap           &zb,
+                  const std::vector<double> &field_b,
+                  const PlanarLocator       &locator,
+                  const Interpolation        interpolation,
+                  const unsigned int         samples,
+                  const unsigned int         seed,
+                  unsigned int              &folded)
+    {
+      std::mt19937                           random(seed + 104729);
+      std::uniform_real_distribution<double> angle(0, 2 * M_PI);
+      std::vector<SimilarityIndices>         null;
+      folded = 0;
+      for (unsigned int k = 0; k < samples; ++k)
+      {
+        PlanarMap scrambled = zb;
+        for (const auto &curve : setting.curves_b)
+        {
+          const Complex turn = std::polar(1., angle(random));
+          for (const unsigned int v : curve)
+            scrambled[v] = zb[v] * turn;
+        }
+        std::vector<LandmarkTarget> between;
+        const auto                  targets = landmark_targets(mesh_a,
+                                              setting.curves_a,
+                                              mesh_b,
+                                              setting.curves_b,
+                                              scrambled,
+                                              setting.source,
+                                              setting.pin_spacing,
+                                              between);
+        PlanarMap                   aligned;
+        const Registration          r = register_landmarks(
+          mesh_a, za, targets, between, setting.options, aligned);
+        folded += r.flips > 0 ? 1 : 0;
+        null.push_back(similarity_indices(field_a,
+                                          interpolate_field(locator,
+                                                            mesh_b.triangles(),
+                                                            field_b,
+                                                            r.z,
+                                                            interpolation)));
+      }
+      return null;
+    }
+
     std::vector<std::vector<dealii::Point<3>>>
     curves_in_disk(const LandmarkCurves &curves, const PlanarMap &z)
     {
@@ -159,6 +259,7 @@ namespace sulcus
                                        "--mirror-b",
                                        "--interpolation",
                                        "--null-samples",
+                                       "--landmark-null",
                                        "--seed",
                                        "--align-axis",
                                        "--align",
@@ -185,6 +286,8 @@ namespace sulcus
       = parse_interpolation(cl.value("--interpolation", "barycentric"));
     const unsigned int samples = cl.integer("--null-samples", 16, 1, 10000);
     const unsigned int seed    = cl.integer("--seed", 1, 0, 1u << 30);
+    const unsigned int landmark_samples
+      = cl.integer("--landmark-null", 8, 0, 10000);
 
     const std::string &file_a = cl.positional()[0],
                       &file_b = cl.positional()[1];
@@ -192,10 +295,12 @@ namespace sulcus
     MappedSurface b      = map_surface(cl, file_b, cl.value("--mirror-b", ""));
     const auto   &mesh_a = *a.analysed.mesh, &mesh_b = *b.analysed.mesh;
 
-    PlanarMap      za = a.map.z, zb = b.map.z;
-    JsonObject     registration;
-    LandmarkCurves curves_a, curves_b;
-    unsigned int   registration_flips = 0;
+    PlanarMap       za = a.map.z, zb = b.map.z;
+    JsonObject      registration;
+    LandmarkSetting landmarks;
+    LandmarkCurves &curves_a        = landmarks.curves_a,
+                   &curves_b        = landmarks.curves_b;
+    unsigned int registration_flips = 0, registration_iterations = 0;
     if (cl.has("--landmarks-a"))
     {
       // Files from MATLAB number vertices from 1 (the paper's do).
@@ -218,17 +323,18 @@ namespace sulcus
       // Pins about every --pin-spacing mean edge lengths (default 3).
       const double edge
         = mean_edge_length(mesh_a.vertices(), mesh_a.triangles());
+      landmarks.source      = cl.value("--landmarks-a", "");
+      landmarks.pin_spacing = edge * cl.number("--pin-spacing", 3, 0, 1e6);
       std::vector<LandmarkTarget> between;
-      const auto                  targets
-        = landmark_targets(mesh_a,
-                           curves_a,
-                           mesh_b,
-                           curves_b,
-                           zb,
-                           cl.value("--landmarks-a", ""),
-                           edge * cl.number("--pin-spacing", 3, 0, 1e6),
-                           between);
-      RegistrationOptions qc;
+      const auto                  targets = landmark_targets(mesh_a,
+                                            curves_a,
+                                            mesh_b,
+                                            curves_b,
+                                            zb,
+                                            landmarks.source,
+                                            landmarks.pin_spacing,
+                                            between);
+      RegistrationOptions        &qc      = landmarks.options;
       qc.max_iterations
         = cl.integer("--qc-iterations", qc.max_iterations, 0, 100000);
       qc.smoothing_passes
@@ -237,8 +343,9 @@ namespace sulcus
       PlanarMap          aligned;
       const Registration r
         = register_landmarks(mesh_a, za, targets, between, qc, aligned);
-      za                 = r.z;
-      registration_flips = r.flips;
+      za                      = r.z;
+      registration_flips      = r.flips;
+      registration_iterations = r.iterations;
       registration.add("landmark_vertices", unsigned(targets.size()))
         .add("unpinned_landmark_vertices", unsigned(between.size()))
         .add("landmark_error", r.landmark_error)
@@ -286,30 +393,44 @@ namespace sulcus
     const auto         &ib = field_values(b.analysed, field);
     const auto          pulled
       = interpolate_field(locator, mesh_b.triangles(), ib, za, interpolation);
-    const SimilarityIndices              s     = similarity_indices(ia, pulled);
-    const std::vector<SimilarityIndices> spins = null_samples(
-      locator, mesh_b.triangles(), ib, ia, za, interpolation, samples, seed);
+    const SimilarityIndices s = similarity_indices(ia, pulled);
     // The spin test of each index: its null distribution and where s is.
     SimilarityIndices null;
-    JsonObject        spin_test;
-    for (const auto &[name, member] :
-         {std::pair{"p1", &SimilarityIndices::p1},
-          std::pair{"p2", &SimilarityIndices::p2},
-          std::pair{"pinf", &SimilarityIndices::pinf},
-          std::pair{"r", &SimilarityIndices::r}})
+    const JsonObject  spin_test = null_summary(
+      s,
+      null_samples(
+        locator, mesh_b.triangles(), ib, ia, za, interpolation, samples, seed),
+      null);
+    JsonObject landmark_test;
+    const bool has_landmark_null
+      = cl.has("--landmarks-a") && landmark_samples > 0;
+    if (has_landmark_null)
     {
-      std::vector<double> values;
-      for (const auto &spin : spins)
-        values.push_back(spin.*member);
-      const Significance t = significance(s.*member, values);
-      null.*member         = t.mean;
-      JsonObject entry;
-      entry.add("null_sd", t.sd)
-        .add("z", t.z)
-        .add("excess", t.excess)
-        .add("p_value", t.p_value);
-      spin_test.add(name == std::string("r") ? "r" : std::string("s_") + name,
-                    entry);
+      const auto        start  = Clock::now();
+      unsigned int      folded = 0;
+      SimilarityIndices mean;
+      // The scrambled curves get the real registration's iterations: the
+      // same warp, towards the wrong places (they would not converge).
+      landmarks.options.max_iterations = std::max(1u, registration_iterations);
+      landmark_test                    = null_summary(s,
+                                   landmark_null(landmarks,
+                                                 mesh_a,
+                                                 a.map.z,
+                                                 ia,
+                                                 mesh_b,
+                                                 zb,
+                                                 ib,
+                                                 locator,
+                                                 interpolation,
+                                                 landmark_samples,
+                                                 seed,
+                                                 folded),
+                                   mean);
+      landmark_test.add("samples", landmark_samples)
+        .add("null_p1", mean.p1)
+        .add("null_r", mean.r)
+        .add("folded_registrations", folded);
+      a.analysed.seconds["landmark_null"] = seconds_since(start);
     }
 
     std::vector<double> difference(ia.size());
@@ -341,7 +462,10 @@ namespace sulcus
       .add("null_p2", null.p2)
       .add("null_pinf", null.pinf)
       .add("null_samples", samples)
-      .add("spin_test", spin_test)
+      .add("spin_test", spin_test);
+    if (has_landmark_null)
+      j.add("landmark_null", landmark_test);
+    j.add("distribution_distance", distribution_distance(ia, ib))
       .add("registration", registration)
       .add("disk_a", distortion_summary(a.map, a.distortion))
       .add("disk_b", distortion_summary(b.map, b.distortion));

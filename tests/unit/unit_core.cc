@@ -37,6 +37,7 @@
 #include <sulcus/morph/fixed_pattern_solver.h>
 #include <sulcus/morph/geodesic_depth.h>
 #include <sulcus/morph/local_gyrification.h>
+#include <sulcus/morph/similarity.h>
 #include <sulcus/morph/surface_statistics.h>
 #include <sulcus/physics/growth_law.h>
 #include <sulcus/physics/neo_hookean_growth.h>
@@ -341,6 +342,34 @@ namespace
   }
 
 
+
+  /**
+   * The Wasserstein-1 distance of value distributions against exact values:
+   * a shifted copy is as far as the shift (whatever the order), two values
+   * against their mean half their spacing, and samples of different sizes.
+   */
+  void
+  check_distribution_distance()
+  {
+    // Its own generator: the checks after this one draw from uniform().
+    std::mt19937                           random(7);
+    std::uniform_real_distribution<double> value(-1, 0.8);
+    std::vector<double>                    a, b;
+    for (unsigned int k = 0; k < 1000; ++k)
+      a.push_back(value(random));
+    for (const double x : a)
+      b.push_back(x + 0.125);
+    std::reverse(b.begin(), b.end());
+    deallog << "distribution distance of a copy shifted by 1/8: "
+            << distribution_distance(a, b) << std::endl;
+    deallog << "{0, 1} against {1/2, 1/2}: "
+            << distribution_distance({0, 1}, {0.5, 0.5})
+            << ", {0} against {0, 1}: " << distribution_distance({0}, {0, 1})
+            << ", {-1, 1} against itself: "
+            << distribution_distance({-1, 1}, {1, -1}) << std::endl;
+  }
+
+
   /** u(X) = A X + b, different per vector k. */
   template <int dim>
   class LinearField : public Function<dim>
@@ -565,6 +594,7 @@ main(int argc, char **argv)
   check_rate_schedule();
   check_distance();
   check_disk_map_algebra();
+  check_distribution_distance();
   check_transfer<2>(1);
   check_transfer<2>(2);
   check_transfer<3>(1);

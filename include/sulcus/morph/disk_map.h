@@ -142,18 +142,21 @@ namespace sulcus
    * Untangles flipped triangles of the planar map @p z: folds in the
    * surface (where a hole was filled with a fan or a handle was cut) or
    * pinned landmarks can make a discrete map flip a few triangles. The
-   * vertices of those triangles and their neighbours up to a few rings
-   * (more on each of up to eight attempts) are placed again by Tutte's
-   * barycentric map, with the rest of the disk, the boundary and
-   * @p also_fixed kept; this embeds the patch when its rim is star-shaped.
-   * Returns the number of vertices placed again; @p solver_seconds grows by
-   * the time spent in the solver.
+   * vertices of those triangles and their neighbours up to a few rings (one
+   * more on each of eight attempts) are placed again by Tutte's barycentric
+   * map, with the rest of the disk, the boundary and @p also_fixed kept;
+   * this embeds the patch when its rim is star-shaped. If @p thorough, six
+   * more attempts follow on round patches of the disk about each cluster of
+   * flips (2, 3, 5, 9, 17 and 33 times its radius), whose rims are close to
+   * circles however distorted the map is. Returns the number of vertices
+   * placed again; @p solver_seconds grows by the time spent in the solver.
    */
   unsigned int
   untangle(const TriangleMesh              &mesh,
            PlanarMap                       &z,
            const std::vector<unsigned int> &also_fixed,
-           double                          &solver_seconds);
+           double                          &solver_seconds,
+           bool                             thorough = false);
 
   /** How far a map to the disk is from conformal and area preserving. */
   struct DiskDistortion
@@ -186,6 +189,24 @@ namespace sulcus
   /** The faces whose signed area in @p z is not positive. */
   std::vector<unsigned int>
   flipped_faces(const Triangles &faces, const PlanarMap &z);
+
+  /**
+   * The faces of @p mesh that the map @p z squeezed below round-off around
+   * its flipped faces: every face whose disk area is at most @p relative
+   * times the mean in magnitude, connected (through shared vertices) to a
+   * flipped face that small. A flipped face of full size is a fold of the
+   * map and is not included. A conformal (or Tutte) map shrinks a part of the
+   * surface that hangs on the rest through a narrow neck by a factor that grows
+   * exponentially with the neck's length; once that factor passes the
+   * precision of a double, the part's triangles collapse onto a point in
+   * any order, and no untangling can place them. Such a part is not a
+   * mapping error to hide but a region the disk cannot show: the commands
+   * cut it off (and say so).
+   */
+  std::vector<unsigned int>
+  squeezed_faces(const TriangleMesh &mesh,
+                 const PlanarMap    &z,
+                 double              relative = 1e-12);
 
   /**
    * The centre a of the disk automorphism that minimises the mean |log area

@@ -108,6 +108,18 @@ namespace sulcus
   Significance
   significance(double value, const std::vector<double> &null);
 
+  /**
+   * The Wasserstein-1 (earth mover's) distance between the distributions of
+   * the values @p a and @p b, each value weighing 1/size:
+   * the integral of |F_a - F_b| over the values. It needs no
+   * correspondence between the surfaces at all (it compares, e.g., their
+   * SI histograms), so it is the measure to set beside s_p where the disk
+   * maps cannot be trusted to pair like with like: 0 for the same
+   * distribution, at most 2 for fields in [-1, 1].
+   */
+  double
+  distribution_distance(std::vector<double> a, std::vector<double> b);
+
 } // namespace sulcus
 
 #endif
