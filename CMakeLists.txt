@@ -38,10 +38,41 @@ if(SULCUS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Two libraries. sulcus_surface (triangle surfaces, their readers and
+# writers, and the morphometry of sulcus-morph) uses deal.II's Point and
+# Tensor headers only, so it gets deal.II's compiler flags but not its
+# libraries: a program linked to libdeal.ii loads about 200 shared
+# libraries (Trilinos, PETSc, ...), and resolving their symbols cost
+# sulcus-morph 0.5 s at every start. sulcus_lib (meshes, model, solvers,
+# simulator) links deal.II and sulcus_surface.
+file(GLOB_RECURSE SULCUS_SURFACE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/surface/*.cc
+  ${CMAKE_SOURCE_DIR}/source/morph/*.cc)
+list(APPEND SULCUS_SURFACE_SOURCES
+  ${CMAKE_SOURCE_DIR}/source/base/command_line.cc
+  ${CMAKE_SOURCE_DIR}/source/base/input_error.cc
+  ${CMAKE_SOURCE_DIR}/source/base/json_writer.cc)
 file(GLOB_RECURSE SULCUS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM SULCUS_SOURCES ${SULCUS_SURFACE_SOURCES})
+
+add_library(sulcus_surface SHARED ${SULCUS_SURFACE_SOURCES})
+target_include_directories(sulcus_surface PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(sulcus_surface SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
+if(CMAKE_BUILD_TYPE STREQUAL "Debug" AND DEAL_II_BUILD_TYPE MATCHES "Debug")
+  set(_dealii_build DEBUG)
+else()
+  set(_dealii_build RELEASE)
+endif()
+set(_dealii_flags "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_${_dealii_build}}")
+separate_arguments(_dealii_flags)
+target_compile_options(sulcus_surface PUBLIC
+  $<$<COMPILE_LANGUAGE:CXX>:${_dealii_flags}>)
+target_compile_definitions(sulcus_surface PUBLIC ${DEAL_II_USER_DEFINITIONS}
+  ${DEAL_II_USER_DEFINITIONS_${_dealii_build}})
+
 add_library(sulcus_lib SHARED ${SULCUS_SOURCES})
-target_include_directories(sulcus_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(sulcus_lib sulcus_surface)
 deal_ii_setup_target(sulcus_lib)
 set_target_properties(sulcus_lib PROPERTIES OUTPUT_NAME sulcus)
 
@@ -73,22 +104,33 @@ if(SULCUS_UNITY_BUILD)
 endif()
 
 find_package(ZLIB REQUIRED)
-target_link_libraries(sulcus_lib ZLIB::ZLIB)
+# CGAL's exact predicates (convex hulls, triangle intersections) need GMP
+# and MPFR; libdeal.ii brought them in before the split.
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+# deal.II's headers include mpi.h (with Open MPI's C++ bindings) and, for
+# its number traits, Sacado, whose Teuchos headers define static objects:
+# those are all sulcus_surface needs of deal.II's dependencies (about 15
+# libraries instead of 200).
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_library(TEUCHOS_CORE_LIBRARY trilinos_teuchoscore REQUIRED)
+find_library(TEUCHOS_COMM_LIBRARY trilinos_teuchoscomm REQUIRED)
+target_link_libraries(sulcus_surface PUBLIC ZLIB::ZLIB ${MPFR_LIBRARY}
+  ${GMP_LIBRARY} ${TEUCHOS_COMM_LIBRARY} ${TEUCHOS_CORE_LIBRARY} MPI::MPI_CXX)
 
 # CHOLMOD (SuiteSparse, which deal.II depends on) factorises the Laplacians
 # of the disk maps.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-target_include_directories(sulcus_lib PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(sulcus_lib ${CHOLMOD_LIBRARY})
+target_include_directories(sulcus_surface PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(sulcus_surface PUBLIC ${CHOLMOD_LIBRARY})
 
 add_executable(sulcus apps/sulcus.cc)
 target_link_libraries(sulcus sulcus_lib)
 deal_ii_setup_target(sulcus)
 
 add_executable(sulcus-morph apps/sulcus_morph.cc)
-target_link_libraries(sulcus-morph sulcus_lib)
-deal_ii_setup_target(sulcus-morph)
+target_link_libraries(sulcus-morph sulcus_surface)
 
 # Mutated inputs for every reader (benchmarks/fuzz; a subset is a test).
 add_executable(sulcus-fuzz benchmarks/fuzz/fuzz_readers.cc)

@@ -12,6 +12,8 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/morph/morph_commands.h>
 
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -20,6 +22,13 @@
 int
 main(int argc, char **argv)
 {
+  // The commands build and drop vectors of tens of megabytes on large
+  // surfaces (half-edges, neighbourhoods, fields). glibc gives each such
+  // block fresh pages by mmap and returns them on free, so every one is
+  // paid again in page faults: on a million faces that doubled the
+  // topology's time. Keep them in the heap and the heap untrimmed.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h")
   {

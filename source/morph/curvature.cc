@@ -87,6 +87,60 @@ namespace sulcus
       return true;
     }
 
+    /**
+     * The normal equations of the least-squares fit of a height function of
+     * degree @p order (6 or 10 terms x^a y^b) to the points @p hood, in the
+     * frame (t1, t2, n) at @p p with lengths divided by @p scale. An entry of
+     * the matrix is a moment sum(x^(a+a') y^(b+b')), so the points are
+     * summed into the 15 or 28 moments of degree up to 2 @p order, and the
+     * heights into the moments sum(z x^a y^b): about half the
+     * multiplications of summing the outer products of the rows, and the
+     * fits are most of the curvature time.
+     */
+    template <int order>
+    void
+    normal_equations(const TriangleMesh              &mesh,
+                     const std::vector<unsigned int> &hood,
+                     const dealii::Point<3>          &p,
+                     const Vector                    &t1,
+                     const Vector                    &t2,
+                     const Vector                    &n,
+                     const double                     scale,
+                     std::array<double, 100>         &ata,
+                     std::array<double, 10>          &atb)
+    {
+      constexpr int degree = 2 * order;
+      constexpr int terms  = order == 2 ? 6 : 10;
+      // Exponents (a, b) of the terms, in the order of the coefficients.
+      constexpr int a[10] = {0, 1, 0, 2, 1, 0, 3, 2, 1, 0};
+      constexpr int b[10] = {0, 0, 1, 0, 1, 2, 0, 1, 2, 3};
+      double        moment[degree + 1][degree + 1] = {};
+      double        height[order + 1][order + 1]   = {};
+      const double  inverse                        = 1 / scale;
+      for (const unsigned int w : hood)
+      {
+        const Vector q = mesh.vertex(w) - p;
+        const double x = (q * t1) * inverse, y = (q * t2) * inverse,
+                     z = (q * n) * inverse;
+        double xp[degree + 1], yp[degree + 1];
+        xp[0] = yp[0] = 1;
+        for (int k = 1; k <= degree; ++k)
+          xp[k] = xp[k - 1] * x, yp[k] = yp[k - 1] * y;
+        for (int i = 0; i <= degree; ++i)
+          for (int j = 0; i + j <= degree; ++j)
+            moment[i][j] += xp[i] * yp[j];
+        for (int i = 0; i <= order; ++i)
+          for (int j = 0; i + j <= order; ++j)
+            height[i][j] += z * xp[i] * yp[j];
+      }
+      for (int i = 0; i < terms; ++i)
+      {
+        for (int j = 0; j < terms; ++j)
+          ata[i * terms + j] = moment[a[i] + a[j]][b[i] + b[j]];
+        atb[i] = height[a[i]][b[i]];
+      }
+    }
+
     struct JetResult
     {
       double H, K, k1, k2;
@@ -121,38 +175,19 @@ namespace sulcus
       for (const unsigned int w : neighbourhood)
       {
         const Vector q = mesh.vertex(w) - p;
-        scale          = std::max(scale, std::hypot(q * t1, q * t2));
+        const double x = q * t1, y = q * t2;
+        scale = std::max(scale, x * x + y * y);
       }
       if (scale == 0)
         return false;
+      scale = std::sqrt(scale);
 
       std::array<double, 100> ata{};
       std::array<double, 10>  atb{};
-      std::array<double, 10>  phi{};
-      for (const unsigned int w : neighbourhood)
-      {
-        const Vector q = (mesh.vertex(w) - p) / scale;
-        const double x = q * t1, y = q * t2, z = q * n;
-        phi = {{1,
-                x,
-                y,
-                x * x,
-                x * y,
-                y * y,
-                x * x * x,
-                x * x * y,
-                x * y * y,
-                y * y * y}};
-        for (int i = 0; i < n_terms; ++i)
-        {
-          for (int j = 0; j <= i; ++j)
-            ata[i * n_terms + j] += phi[i] * phi[j];
-          atb[i] += phi[i] * z;
-        }
-      }
-      for (int i = 0; i < n_terms; ++i)
-        for (int j = i + 1; j < n_terms; ++j)
-          ata[i * n_terms + j] = ata[j * n_terms + i];
+      if (order == 2)
+        normal_equations<2>(mesh, neighbourhood, p, t1, t2, n, scale, ata, atb);
+      else
+        normal_equations<3>(mesh, neighbourhood, p, t1, t2, n, scale, ata, atb);
       if (!solve_spd(ata, atb, n_terms))
         return false;
 
@@ -379,6 +414,18 @@ namespace sulcus
       cotangent_curvature(mesh, field);
     else
       jet_curvature(mesh, options, field);
+    // A flat patch comes out with curvatures of round-off size, and SI,
+    // which does not depend on the scale, would then classify the noise:
+    // curvatures below 1e-8 of the surface's inverse extent are flat.
+    if (nv > 0)
+    {
+      const auto   box    = mesh.bounding_box();
+      const double extent = (box.second - box.first).norm();
+      const double flat   = extent > 0 ? 1e-8 / extent : 0;
+      for (unsigned int v = 0; v < nv; ++v)
+        if (std::abs(field.k1[v]) < flat && std::abs(field.k2[v]) < flat)
+          field.mean[v] = field.gauss[v] = field.k1[v] = field.k2[v] = 0;
+    }
     return field;
   }
 } // namespace sulcus

@@ -4,15 +4,13 @@
 #include <sulcus/morph/disk_topology.h>
 #include <sulcus/morph/landmark_map.h>
 
-#include <deal.II/lac/lapack_full_matrix.h>
-#include <deal.II/lac/vector.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace sulcus
 {
@@ -93,6 +91,50 @@ namespace sulcus
      * Pinning points in a harmonic map instead gives logarithmic spikes
      * around each pin, which fold the triangles there.
      */
+    /**
+     * Solves the dense system @p a x = @p b (n x n, row-major, real) for a
+     * complex right-hand side by Gaussian elimination with partial
+     * pivoting, overwriting both; @p b receives x. The thin-plate system is
+     * symmetric but indefinite (its affine block is zero) and a few hundred
+     * rows at most, so this is all it needs.
+     */
+    void
+    solve_dense(std::vector<double> &a, std::vector<Complex> &b)
+    {
+      const std::size_t n = b.size();
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        std::size_t pivot = k;
+        for (std::size_t i = k + 1; i < n; ++i)
+          if (std::abs(a[i * n + k]) > std::abs(a[pivot * n + k]))
+            pivot = i;
+        if (a[pivot * n + k] == 0)
+          throw std::runtime_error("singular thin-plate spline system");
+        if (pivot != k)
+        {
+          for (std::size_t j = 0; j < n; ++j)
+            std::swap(a[k * n + j], a[pivot * n + j]);
+          std::swap(b[k], b[pivot]);
+        }
+        for (std::size_t i = k + 1; i < n; ++i)
+        {
+          const double factor = a[i * n + k] / a[k * n + k];
+          if (factor == 0)
+            continue;
+          for (std::size_t j = k + 1; j < n; ++j)
+            a[i * n + j] -= factor * a[k * n + j];
+          b[i] -= factor * b[k];
+        }
+      }
+      for (std::size_t i = n; i-- > 0;)
+      {
+        Complex sum = b[i];
+        for (std::size_t j = i + 1; j < n; ++j)
+          sum -= a[i * n + j] * b[j];
+        b[i] = sum / a[i * n + i];
+      }
+    }
+
     PlanarMap
     thin_plate_warp(const PlanarMap                   &domain,
                     const std::vector<unsigned int>   &loop,
@@ -111,33 +153,28 @@ namespace sulcus
         const double r2 = std::norm(a - b);
         return r2 > 0 ? 0.5 * r2 * std::log(r2) : 0.;
       };
-      dealii::LAPACKFullMatrix<double> system(m + 3, m + 3);
+      const unsigned int  n = m + 3;
+      std::vector<double> system(n * n, 0.);
       for (unsigned int i = 0; i < m; ++i)
       {
         for (unsigned int j = 0; j < m; ++j)
-          system(i, j) = kernel(at[i], at[j]);
+          system[i * n + j] = kernel(at[i], at[j]);
         const double affine[3] = {1, at[i].real(), at[i].imag()};
         for (unsigned int d = 0; d < 3; ++d)
-          system(i, m + d) = system(m + d, i) = affine[d];
+          system[i * n + m + d] = system[(m + d) * n + i] = affine[d];
       }
-      system.compute_lu_factorization();
-      dealii::Vector<double> wx(m + 3), wy(m + 3);
+      std::vector<Complex> w(n, 0.);
       for (unsigned int i = 0; i < m; ++i)
-        wx[i] = shift[i].real(), wy[i] = shift[i].imag();
-      system.solve(wx);
-      system.solve(wy);
+        w[i] = shift[i];
+      solve_dense(system, w);
       PlanarMap warped(domain.size());
       for (std::size_t v = 0; v < domain.size(); ++v)
       {
-        const Complex &z  = domain[v];
-        double         dx = wx[m] + wx[m + 1] * z.real() + wx[m + 2] * z.imag(),
-               dy         = wy[m] + wy[m + 1] * z.real() + wy[m + 2] * z.imag();
+        const Complex &z = domain[v];
+        Complex        d = w[m] + w[m + 1] * z.real() + w[m + 2] * z.imag();
         for (unsigned int i = 0; i < m; ++i)
-        {
-          const double k = kernel(z, at[i]);
-          dx += wx[i] * k, dy += wy[i] * k;
-        }
-        warped[v] = z + Complex(dx, dy);
+          d += w[i] * kernel(z, at[i]);
+        warped[v] = z + d;
       }
       for (const unsigned int v : loop)
         warped[v] = domain[v];

@@ -1,4 +1,5 @@
 #include <sulcus/base/input_error.h>
+#include <sulcus/base/text_buffer.h>
 #include <sulcus/morph/vertex_field_output.h>
 #include <sulcus/surface/surface_writer.h>
 
@@ -40,11 +41,12 @@ namespace sulcus
     void
     write_off(const TriangleMesh &mesh, std::ostream &out)
     {
-      out << "OFF\n" << mesh.n_vertices() << ' ' << mesh.n_faces() << " 0\n";
+      TextBuffer text(out);
+      text << "OFF\n" << mesh.n_vertices() << ' ' << mesh.n_faces() << " 0\n";
       for (const auto &p : mesh.vertices())
-        out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+        text << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
       for (const auto &t : mesh.triangles())
-        out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+        text << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
     }
 
     void
@@ -52,19 +54,20 @@ namespace sulcus
               const VertexFields &fields,
               std::ostream       &out)
     {
-      out << "x,y,z";
+      TextBuffer text(out);
+      text << "x,y,z";
       for (const auto &f : fields.scalars)
-        out << ',' << f.first;
-      out << '\n';
+        text << ',' << f.first;
+      text << '\n';
       // Vertices were renumbered in input order, so this is the file's
       // order with dropped vertices left out.
       for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
       {
         const auto &p = mesh.vertex(v);
-        out << p[0] << ',' << p[1] << ',' << p[2];
+        text << p[0] << ',' << p[1] << ',' << p[2];
         for (const auto &f : fields.scalars)
-          out << ',' << (*f.second)[v];
-        out << '\n';
+          text << ',' << (*f.second)[v];
+        text << '\n';
       }
     }
   } // namespace

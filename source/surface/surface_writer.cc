@@ -1,3 +1,4 @@
+#include <sulcus/base/text_buffer.h>
 #include <sulcus/surface/surface_writer.h>
 
 #include <cstdio>
@@ -14,47 +15,48 @@ namespace sulcus
             const unsigned int                   cell_type,
             const PointData                     &data)
   {
+    TextBuffer        text(out);
     const std::size_t n_cells = connectivity.size() / nodes_per_cell;
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-           "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-        << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
-        << n_cells << "\">\n"
-        << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-           "format=\"ascii\">\n";
+    text << "<?xml version=\"1.0\"?>\n"
+         << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+            "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+         << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
+         << n_cells << "\">\n"
+         << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+            "format=\"ascii\">\n";
     for (const auto &p : points)
-      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    out << "</DataArray></Points>\n<Cells>\n"
-        << "<DataArray type=\"Int64\" Name=\"connectivity\" "
-           "format=\"ascii\">\n";
+      text << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    text << "</DataArray></Points>\n<Cells>\n"
+         << "<DataArray type=\"Int64\" Name=\"connectivity\" "
+            "format=\"ascii\">\n";
     for (std::size_t i = 0; i < connectivity.size(); ++i)
-      out << connectivity[i] << ((i + 1) % nodes_per_cell ? ' ' : '\n');
-    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-           "format=\"ascii\">\n";
+      text << connectivity[i] << ((i + 1) % nodes_per_cell ? ' ' : '\n');
+    text << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+            "format=\"ascii\">\n";
     for (std::size_t c = 1; c <= n_cells; ++c)
-      out << nodes_per_cell * c << '\n';
-    out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-           "format=\"ascii\">\n";
+      text << nodes_per_cell * c << '\n';
+    text << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+            "format=\"ascii\">\n";
     for (std::size_t c = 0; c < n_cells; ++c)
-      out << cell_type << '\n';
-    out << "</DataArray>\n</Cells>\n<PointData>\n";
+      text << cell_type << '\n';
+    text << "</DataArray>\n</Cells>\n<PointData>\n";
     for (const auto &[name, values] : data.scalars)
     {
-      out << "<DataArray type=\"Float64\" Name=\"" << name
-          << "\" format=\"ascii\">\n";
+      text << "<DataArray type=\"Float64\" Name=\"" << name
+           << "\" format=\"ascii\">\n";
       for (const double x : *values)
-        out << x << '\n';
-      out << "</DataArray>\n";
+        text << x << '\n';
+      text << "</DataArray>\n";
     }
     for (const auto &[name, values] : data.vectors)
     {
-      out << "<DataArray type=\"Float64\" Name=\"" << name
-          << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+      text << "<DataArray type=\"Float64\" Name=\"" << name
+           << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
       for (const auto &x : *values)
-        out << x[0] << ' ' << x[1] << ' ' << x[2] << '\n';
-      out << "</DataArray>\n";
+        text << x[0] << ' ' << x[1] << ' ' << x[2] << '\n';
+      text << "</DataArray>\n";
     }
-    out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    text << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   }
 
 
@@ -66,22 +68,23 @@ namespace sulcus
             const std::string                              &comment,
             const PointData                                &data)
   {
-    out << "ply\nformat ascii 1.0\ncomment " << comment << "\nelement vertex "
-        << points.size()
-        << "\nproperty double x\nproperty double y\nproperty double z\n";
+    TextBuffer text(out);
+    text << "ply\nformat ascii 1.0\ncomment " << comment << "\nelement vertex "
+         << points.size()
+         << "\nproperty double x\nproperty double y\nproperty double z\n";
     for (const auto &f : data.scalars)
-      out << "property double " << f.first << '\n';
-    out << "element face " << triangles.size()
-        << "\nproperty list uchar int vertex_indices\nend_header\n";
+      text << "property double " << f.first << '\n';
+    text << "element face " << triangles.size()
+         << "\nproperty list uchar int vertex_indices\nend_header\n";
     for (std::size_t v = 0; v < points.size(); ++v)
     {
-      out << points[v][0] << ' ' << points[v][1] << ' ' << points[v][2];
+      text << points[v][0] << ' ' << points[v][1] << ' ' << points[v][2];
       for (const auto &f : data.scalars)
-        out << ' ' << (*f.second)[v];
-      out << '\n';
+        text << ' ' << (*f.second)[v];
+      text << '\n';
     }
     for (const auto &t : triangles)
-      out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+      text << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   }
 
 

@@ -297,6 +297,13 @@ namespace sulcus
       {
         if (t.empty())
           missing(t, what);
+        // from_chars is several times faster than strtod; whatever it does
+        // not take whole (a leading '+', hexadecimal, out of range) goes to
+        // strtod, so the values and messages are strtod's.
+        double fast = 0;
+        if (const auto [end, error] = std::from_chars(t.begin, t.end, fast);
+            error == std::errc() && end == t.end)
+          return fast;
         char        *stop  = nullptr;
         const double value = std::strtod(t.begin, &stop);
         if (stop != t.end)
