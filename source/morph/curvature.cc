@@ -94,9 +94,13 @@ namespace sulcus
      * the matrix is a moment sum(x^(a+a') y^(b+b')), so the points are
      * summed into the 15 or 28 moments of degree up to 2 @p order, and the
      * heights into the moments sum(z x^a y^b): about half the
-     * multiplications of summing the outer products of the rows, and the
-     * fits are most of the curvature time.
+     * multiplications of summing the outer products of the rows, and two
+     * points go through each multiplication at once (the fits are most of
+     * the curvature time).
      */
+    /** Two doubles in one register (GCC and Clang vector extension). */
+    using Pair = double __attribute__((vector_size(16)));
+
     template <int order>
     void
     normal_equations(const TriangleMesh              &mesh,
@@ -114,18 +118,31 @@ namespace sulcus
       // Exponents (a, b) of the terms, in the order of the coefficients.
       constexpr int a[10] = {0, 1, 0, 2, 1, 0, 3, 2, 1, 0};
       constexpr int b[10] = {0, 0, 1, 0, 1, 2, 0, 1, 2, 3};
-      double        moment[degree + 1][degree + 1] = {};
-      double        height[order + 1][order + 1]   = {};
-      const double  inverse                        = 1 / scale;
-      for (const unsigned int w : hood)
+      // Two points at a time, one in each lane of the sums (the lanes are
+      // added at the end; an odd point out pairs with a point of weight 0).
+      Pair         moment[degree + 1][degree + 1] = {};
+      Pair         height[order + 1][order + 1]   = {};
+      const double inverse                        = 1 / scale;
+      const auto   local = [&](const std::size_t k, double &x, double &y)
       {
-        const Vector q = mesh.vertex(w) - p;
-        const double x = (q * t1) * inverse, y = (q * t2) * inverse,
-                     z = (q * n) * inverse;
-        double xp[degree + 1], yp[degree + 1];
-        xp[0] = yp[0] = 1;
-        for (int k = 1; k <= degree; ++k)
-          xp[k] = xp[k - 1] * x, yp[k] = yp[k - 1] * y;
+        const Vector q = mesh.vertex(hood[k]) - p;
+        x              = (q * t1) * inverse;
+        y              = (q * t2) * inverse;
+        return (q * n) * inverse;
+      };
+      for (std::size_t k = 0; k < hood.size(); k += 2)
+      {
+        Pair x, y, z, w = {1., 1.};
+        z[0] = local(k, x[0], y[0]);
+        if (k + 1 < hood.size())
+          z[1] = local(k + 1, x[1], y[1]);
+        else
+          x[1] = y[1] = z[1] = w[1] = 0;
+        Pair xp[degree + 1], yp[degree + 1];
+        xp[0] = w;
+        yp[0] = Pair{1., 1.};
+        for (int i = 1; i <= degree; ++i)
+          xp[i] = xp[i - 1] * x, yp[i] = yp[i - 1] * y;
         for (int i = 0; i <= degree; ++i)
           for (int j = 0; i + j <= degree; ++j)
             moment[i][j] += xp[i] * yp[j];
@@ -136,8 +153,11 @@ namespace sulcus
       for (int i = 0; i < terms; ++i)
       {
         for (int j = 0; j < terms; ++j)
-          ata[i * terms + j] = moment[a[i] + a[j]][b[i] + b[j]];
-        atb[i] = height[a[i]][b[i]];
+        {
+          const Pair &m      = moment[a[i] + a[j]][b[i] + b[j]];
+          ata[i * terms + j] = m[0] + m[1];
+        }
+        atb[i] = height[a[i]][b[i]][0] + height[a[i]][b[i]][1];
       }
     }
 
