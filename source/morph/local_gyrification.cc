@@ -12,47 +12,123 @@ namespace sulcus
   {
     using Triangle = std::array<dealii::Point<3>, 3>;
 
+    using Polygon = std::vector<dealii::Point<3>>;
+
     /**
-     * Split @p t at the midpoint of its longest edge until every edge is
-     * below @p h. Unlike 1-to-4 subdivision, a sliver of length L becomes
-     * about L / h pieces, not (L / h)²: convex hulls of dense meshes are
-     * full of slivers.
+     * The grid planes are shifted by an irrational fraction of the width
+     * (2 - golden ratio): symmetric meshes put many points on the planes
+     * through the origin, and a point on a plane changes cell with its last
+     * bit (a different hull triangulation moves its projection by 1e-16),
+     * which moves the cell's centre of area.
      */
-    void
-    subdivide(const Triangle &t, const double h, std::vector<Triangle> &out)
+    constexpr double grid_shift = 0.3819660112501051;
+
+    /** The index of the grid line of width @p width below @p x. */
+    long
+    grid_line(const double x, const double width)
     {
-      unsigned int longest = 0;
-      double       length  = 0;
-      for (unsigned int e = 0; e < 3; ++e)
-        if (t[e].distance(t[(e + 1) % 3]) > length)
-          length = t[e].distance(t[(e + 1) % 3]), longest = e;
-      if (length <= h)
-      {
-        out.push_back(t);
-        return;
-      }
-      const dealii::Point<3> &a = t[longest], &b = t[(longest + 1) % 3],
-                             &c = t[(longest + 2) % 3];
-      const dealii::Point<3> m  = 0.5 * (a + b);
-      subdivide(Triangle{{a, m, c}}, h, out);
-      subdivide(Triangle{{m, b, c}}, h, out);
-    }
-
-
-
-    double
-    area(const Triangle &t)
-    {
-      return 0.5 * cross_product_3d(t[1] - t[0], t[2] - t[0]).norm();
+      return static_cast<long>(std::floor(x / width - grid_shift));
     }
 
     /** The indices of the cell of width @p width that holds @p p. */
     std::array<long, 3>
     grid_index(const dealii::Point<3> &p, const double width)
     {
-      return {{static_cast<long>(std::floor(p[0] / width)),
-               static_cast<long>(std::floor(p[1] / width)),
-               static_cast<long>(std::floor(p[2] / width))}};
+      return {{grid_line(p[0], width),
+               grid_line(p[1], width),
+               grid_line(p[2], width)}};
+    }
+
+
+
+    /**
+     * The parts of the convex polygon @p poly below and above the plane
+     * x_axis = @p at (either may be empty).
+     */
+    void
+    split(const Polygon     &poly,
+          const unsigned int axis,
+          const double       at,
+          Polygon           &below,
+          Polygon           &above)
+    {
+      below.clear();
+      above.clear();
+      for (std::size_t k = 0; k < poly.size(); ++k)
+      {
+        const dealii::Point<3> &a = poly[k], &b = poly[(k + 1) % poly.size()];
+        const double            da = a[axis] - at, db = b[axis] - at;
+        if (da <= 0)
+          below.push_back(a);
+        if (da >= 0)
+          above.push_back(a);
+        if ((da < 0 && db > 0) || (da > 0 && db < 0))
+        {
+          const dealii::Point<3> x = a + (da / (da - db)) * (b - a);
+          below.push_back(x);
+          above.push_back(x);
+        }
+      }
+    }
+
+    /**
+     * The pieces of the triangle @p t in the cells of the grid of width
+     * @p h, by exact clipping along the grid planes (x, then y, then z).
+     * The cells' areas and centres of area then depend only on the surface
+     * the triangles cover, not on how it is triangulated: a flat face of a
+     * convex hull with many coplanar points (a dent's floor) is split into
+     * triangles differently as the last bits of the points change from one
+     * machine's libm to another's.
+     */
+    void
+    clip_to_cells(const Triangle &t, const double h, std::vector<Polygon> &out)
+    {
+      std::vector<Polygon> pieces{Polygon(t.begin(), t.end())}, next;
+      Polygon              below, above;
+      for (unsigned int axis = 0; axis < 3; ++axis)
+      {
+        next.clear();
+        for (Polygon &piece : pieces)
+        {
+          double low = piece[0][axis], high = low;
+          for (const auto &p : piece)
+            low = std::min(low, p[axis]), high = std::max(high, p[axis]);
+          Polygon rest = piece;
+          for (long k = grid_line(low, h) + 1; (k + grid_shift) * h < high; ++k)
+          {
+            split(rest, axis, (k + grid_shift) * h, below, above);
+            if (below.size() >= 3)
+              next.push_back(below);
+            rest.swap(above);
+          }
+          if (rest.size() >= 3)
+            next.push_back(rest);
+        }
+        pieces.swap(next);
+      }
+      for (auto &piece : pieces)
+        out.push_back(std::move(piece));
+    }
+
+    /** The area and the centre of area of the convex polygon @p poly. */
+    std::pair<double, dealii::Point<3>>
+    area_and_centre(const Polygon &poly)
+    {
+      double           area = 0;
+      dealii::Point<3> centre;
+      for (std::size_t k = 1; k + 1 < poly.size(); ++k)
+      {
+        const double a
+          = 0.5
+            * cross_product_3d(poly[k] - poly[0], poly[k + 1] - poly[0]).norm();
+        area += a;
+        centre += (a / 3) * (poly[0] + poly[k] + poly[k + 1]);
+      }
+      if (area > 0)
+        centre /= area;
+      else
+        centre = poly[0];
+      return {area, centre};
     }
 
 
@@ -197,18 +273,24 @@ namespace sulcus
     if (hull.empty() || !(radius > 0))
       return result;
 
-    // The hull's area, and the surface's at the hull points nearest to its
-    // triangles' centroids, gathered in cells of width r/8: the sums then
-    // cost the same however finely the hull is triangulated (a hull is
-    // full of long slivers, which the subdivision cuts into many pieces).
-    const double h = 0.125 * radius;
-    Cells        hull_cells(h), surface_cells(h);
+    // The hull's area, clipped exactly to cells of width r/8, and the
+    // surface's at the hull points nearest to its triangles' centroids,
+    // gathered in the same cells: the sums then cost the same however
+    // finely the hull is triangulated (a hull is full of long slivers),
+    // and the hull's part does not depend on its triangulation at all.
+    const double         h = 0.125 * radius;
+    Cells                hull_cells(h), surface_cells(h);
+    std::vector<Polygon> pieces;
     for (const Triangle &t : hull)
     {
-      std::vector<Triangle> fine;
-      subdivide(t, h, fine);
-      for (const Triangle &f : fine)
-        hull_cells.add((f[0] + f[1] + f[2]) / 3., area(f));
+      pieces.clear();
+      clip_to_cells(t, h, pieces);
+      for (const Polygon &piece : pieces)
+      {
+        const auto [a, centre] = area_and_centre(piece);
+        if (a > 0)
+          hull_cells.add(centre, a);
+      }
     }
     std::vector<dealii::Point<3>> centroids;
     centroids.reserve(mesh.n_faces());

@@ -17,7 +17,8 @@
 //  7. the geodesic sulcal depth of a dented sphere converges to the arc
 //     length from the dent's rim, at first order, and its local
 //     gyrification index at the dent's centre to the kernel mean of the
-//     area ratio 1 / cos θ of the dent over the hull's flat face.
+//     area ratio 1 / cos θ of the dent over the hull's flat face, and does
+//     not depend on how the hull is triangulated (to round-off).
 
 #include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
@@ -564,10 +565,29 @@ namespace
           south = v;
       }
       const LocalGyrification lgi = local_gyrification(mesh, g.hull, radius);
-      // Four digits and a tolerance: the value varies by 1e-4 from run to
-      // run of the same binary on level 4 (a defect under investigation).
+      // The same hull triangulated otherwise (each triangle split at its
+      // centroid), as the dent's flat floor is when the last bits of its
+      // points change: the hull's area is clipped exactly to the cells, so
+      // the LGI must not move beyond round-off (it moved by 1e-4 when the
+      // triangles were subdivided and binned by centroid).
+      std::vector<std::array<Point<3>, 3>> other;
+      for (const auto &t : g.hull)
+      {
+        const Point<3> c = (t[0] + t[1] + t[2]) / 3.;
+        for (unsigned int e = 0; e < 3; ++e)
+          other.push_back({{t[e], t[(e + 1) % 3], c}});
+      }
+      const LocalGyrification again = local_gyrification(mesh, other, radius);
+      double                  moved = 0;
+      for (unsigned int v = 0; v < mesh.n_vertices(); ++v)
+        moved = std::max(moved, std::abs(again.vertex[v] - lgi.vertex[v]));
+      deallog << "local GI, dented sphere level " << level
+              << ", hull triangulated otherwise: largest change < 1e-10: "
+              << (moved < 1e-10 ? "yes" : "NO") << std::endl;
+      // A tolerance against the exact value: the cells of width r/8 that
+      // gather the areas limit the accuracy to about 1e-3.
       deallog << "local GI, dented sphere level " << level << ", r = " << radius
-              << ": at the dent's centre " << std::setprecision(4)
+              << ": at the dent's centre " << std::setprecision(6)
               << lgi.vertex[centre] << " (exact " << exact_lgi
               << ", |error| < 0.005: "
               << (std::abs(lgi.vertex[centre] - exact_lgi) < 0.005 ? "yes"
