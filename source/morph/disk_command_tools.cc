@@ -247,11 +247,13 @@ namespace sulcus
         TriangleMesh::Options largest;
         largest.keep_largest_only   = true;
         largest.repair_non_manifold = true;
+        // As in prepare_disk(): if the part touched the boundary, the new
+        // rim may have ears.
         DiskRepairReport   repair;
+        unsigned int       ears = 0;
         const TriangleMesh holed(rest, file, largest);
-        auto disk = std::make_unique<TriangleMesh>(make_disk(holed, repair),
-                                                   file,
-                                                   largest);
+        auto               disk = std::make_unique<TriangleMesh>(
+          remove_ears(make_disk(holed, repair), file, ears), file, largest);
         if (disk->n_boundary_loops() != 1 || disk->genus() != 0)
           return nullptr;
         if (area > 0)
