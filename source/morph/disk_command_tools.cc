@@ -232,9 +232,7 @@ namespace sulcus
         for (unsigned int f = 0; f < mesh.n_faces(); ++f)
         {
           const auto  &t = mesh.face(f);
-          const double a
-            = 0.5
-              * cross_product_3d(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]).norm();
+          const double a = 0.5 * mesh.face_area_normal(f).norm();
           total += a;
           if (!drop[f])
             rest.triangles.push_back(t);

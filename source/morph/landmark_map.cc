@@ -84,14 +84,6 @@ namespace sulcus
       }
     }
     /**
-     * A smooth first guess of the landmark map: the thin-plate spline
-     * displacement (kernel r^2 log r plus an affine part) that moves the
-     * landmarks onto their targets and leaves up to 256 boundary vertices
-     * where they are, with the boundary then put back onto the circle.
-     * Pinning points in a harmonic map instead gives logarithmic spikes
-     * around each pin, which fold the triangles there.
-     */
-    /**
      * Solves the dense system @p a x = @p b (n x n, row-major, real) for a
      * complex right-hand side by Gaussian elimination with partial
      * pivoting, overwriting both; @p b receives x. The thin-plate system is
@@ -135,6 +127,14 @@ namespace sulcus
       }
     }
 
+    /**
+     * A smooth first guess of the landmark map: the thin-plate spline
+     * displacement (kernel r^2 log r plus an affine part) that moves the
+     * landmarks onto their targets and leaves up to 256 boundary vertices
+     * where they are, with the boundary then put back onto the circle.
+     * Pinning points in a harmonic map instead gives logarithmic spikes
+     * around each pin, which fold the triangles there.
+     */
     PlanarMap
     thin_plate_warp(const PlanarMap                   &domain,
                     const std::vector<unsigned int>   &loop,
