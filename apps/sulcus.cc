@@ -17,6 +17,7 @@
 #include <sulcus/base/tee_stream.h>
 #include <sulcus/simulator/problem_parameters.h>
 #include <sulcus/simulator/simulator.h>
+#include <sulcus/simulator/stage_input.h>
 
 #include <exception>
 #include <filesystem>
@@ -81,8 +82,7 @@ namespace
    */
   template <int dim>
   void
-  run_simulator(const ProblemParameters &parameters,
-                ParameterHandler        &prm,
+  run_simulator(std::vector<StageInput> &stages,
                 const Invocation        &cl,
                 const std::string       &output_dir,
                 const bool               root,
@@ -94,15 +94,26 @@ namespace
     {
       // Constructing the simulator parses the dimension-dependent
       // parameters, so --validate checks those too.
-      Simulator<dim> simulator(parameters, prm, output_dir, screen);
+      Simulator<dim> simulator(stages, output_dir, screen);
       try
       {
         simulator.rethrow_setup_error();
         if (!cl.validate && root)
         {
-          std::filesystem::create_directories(output_dir);
-          std::ofstream used(output_dir + "/parameters.prm");
-          prm.print_parameters(used, ParameterHandler::ShortPRM);
+          // The parameters each stage from its scene runs with, in its
+          // folder (the first stage's is the output directory).
+          for (const auto &stage : stages)
+            if (stage.number == 1
+                || stage.description.start != StageDescription::Start::previous)
+            {
+              const std::string folder
+                = stage.number == 1
+                    ? output_dir
+                    : output_dir + "/stage-" + std::to_string(stage.number);
+              std::filesystem::create_directories(folder);
+              std::ofstream used(folder + "/parameters.prm");
+              stage.prm->print_parameters(used, ParameterHandler::ShortPRM);
+            }
           screen.open_file(output_dir + "/log.txt", !cl.run.resume.empty());
         }
         MPI_Barrier(MPI_COMM_WORLD);
@@ -133,14 +144,13 @@ namespace
   /** Run in @p dim dimensions; throws NumericalFailure after the run. */
   template <int dim>
   void
-  run(const ProblemParameters &parameters,
-      ParameterHandler        &prm,
+  run(std::vector<StageInput> &stages,
       const Invocation        &cl,
       const std::string       &output_dir,
       const bool               root)
   {
     std::string failure;
-    run_simulator<dim>(parameters, prm, cl, output_dir, root, failure);
+    run_simulator<dim>(stages, cl, output_dir, root, failure);
     if (!failure.empty())
       throw NumericalFailure(failure);
   }
@@ -155,22 +165,22 @@ main(int argc, char **argv)
   const bool                               root
     = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
 
-  dealii::ParameterHandler prm;
-  ProblemParameters::declare_parameters(prm);
-  ParameterReader reader(prm);
-  ProblemParameters::declare_moved_parameters(reader);
+  // The stages of the file; the first one's reader locates the errors
+  // found once they are parsed (those of later stages are located when
+  // found).
+  std::vector<StageInput> stages;
   try
   {
     const Invocation cl = parse_command_line(argc, argv);
     if (cl.print_parameters)
     {
       if (root)
-        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+        declared_parameters()->print_parameters(std::cout,
+                                                dealii::ParameterHandler::PRM);
       return 0;
     }
-    reader.read_file(cl.file);
-    ProblemParameters parameters;
-    parameters.parse_parameters(prm);
+    stages                              = read_stages(cl.file);
+    const ProblemParameters &parameters = stages.front().parameters;
 
     std::string output_dir = cl.output_dir;
     if (output_dir.empty())
@@ -179,14 +189,16 @@ main(int argc, char **argv)
       output_dir = "output/" + std::filesystem::path(cl.file).stem().string();
 
     if (parameters.dimension == 2)
-      run<2>(parameters, prm, cl, output_dir, root);
+      run<2>(stages, cl, output_dir, root);
     else
-      run<3>(parameters, prm, cl, output_dir, root);
+      run<3>(stages, cl, output_dir, root);
   }
   catch (const InputError &e)
   {
     if (root)
-      std::cerr << "sulcus: error: " << reader.locate(e).located_message()
+      std::cerr << "sulcus: error: "
+                << (stages.empty() ? e : stages.front().reader->locate(e))
+                     .located_message()
                 << std::endl;
     return 2;
   }

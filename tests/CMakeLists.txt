@@ -14,6 +14,8 @@
 #   restart/     a run stopped after step K and resumed from its checkpoint
 #                equals the straight run
 #   output/      the solution files: HDF5 with XDMF, grouped VTU
+#   stages/      runs of more than one stage: continued, started again from
+#                a scene, placed onto the previous stage's result
 #   bad_input/   malformed parameter files: one error line, exit code 2
 #   mesh/        mesh import: each reader, each refusal, the tet-to-hex split
 #   morph/       sulcus-morph on small surfaces
@@ -40,8 +42,8 @@ sulcus_case_launcher(sulcus_test_case run_case.sh sulcus)
 sulcus_case_launcher(sulcus_morph_test_case run_morph_case.sh sulcus-morph)
 sulcus_case_launcher(sulcus_fuzz_test_case run_morph_case.sh sulcus-fuzz)
 
-foreach(_topic unit physics folding adaptivity restart output bad_input mesh
-    morph fuzz shipped)
+foreach(_topic unit physics folding adaptivity restart output stages
+    bad_input mesh morph fuzz shipped)
   add_subdirectory(${_topic})
 endforeach()
 if(EXISTS "${SULCUS_DATA_DIR}/yin2025")

@@ -91,38 +91,30 @@ namespace sulcus
   {
     file = name;
     entry_lines.clear();
+    blocks.clear();
 
-    std::vector<std::string>  stack;
-    std::vector<unsigned int> stack_lines;
-    std::istringstream        in(text);
-    std::string               raw;
-    unsigned int              line_no = 0;
-
-    auto fail = [&](const unsigned int line, const std::string &what)
-    {
-      // Leave the handler at the top level whatever happened.
-      for (std::size_t i = 0; i < stack.size(); ++i)
-        prm.leave_subsection();
-      stack.clear();
-      throw InputError(file, line, what);
-    };
-
+    // The logical lines: continuations joined, comments stripped ('\#'
+    // stands for a literal '#'), empty lines dropped.
+    std::vector<Line>  lines;
+    std::istringstream in(text);
+    std::string        raw;
+    unsigned int       line_no = 0;
     while (std::getline(in, raw))
     {
       ++line_no;
       const unsigned int first_line = line_no;
       std::string        line       = raw;
-      // Continuation lines end in a backslash.
       while (!line.empty() && line.back() == '\\')
       {
         line.pop_back();
         std::string next;
         if (!std::getline(in, next))
-          fail(first_line, "the file ends after a line continuation '\\'");
+          throw InputError(file,
+                           first_line,
+                           "the file ends after a line continuation '\\'");
         ++line_no;
         line += next;
       }
-      // Strip comments; '\#' stands for a literal '#'.
       std::string stripped;
       for (std::size_t i = 0; i < line.size(); ++i)
       {
@@ -137,17 +129,115 @@ namespace sulcus
           stripped += line[i];
       }
       stripped = dealii::Utilities::trim(stripped);
-      if (stripped.empty())
-        continue;
+      if (!stripped.empty())
+        lines.push_back({first_line, stripped});
+    }
+    lines.push_back({line_no, ""});
+    apply(lines, false);
+  }
 
-      std::istringstream words(stripped);
+
+
+  const std::vector<ParameterReader::StageBlock> &
+  ParameterReader::stage_blocks() const
+  {
+    return blocks;
+  }
+
+
+
+  std::vector<std::pair<std::string, unsigned int>>
+  ParameterReader::apply_stage_block(const StageBlock &block)
+  {
+    std::vector<Line> lines = block.lines;
+    lines.push_back({block.end_line, ""});
+    return apply(lines, true);
+  }
+
+
+
+  std::vector<std::pair<std::string, unsigned int>>
+  ParameterReader::apply(const std::vector<Line> &lines, const bool block)
+  {
+    std::vector<std::string>                          stack;
+    std::vector<unsigned int>                         stack_lines;
+    std::vector<std::pair<std::string, unsigned int>> set_here;
+    std::map<std::string, unsigned int>               lines_here;
+
+    auto fail = [&](const unsigned int line, const std::string &what)
+    {
+      // Leave the handler at the top level whatever happened.
+      for (std::size_t i = 0; i < stack.size(); ++i)
+        prm.leave_subsection();
+      stack.clear();
+      throw InputError(file, line, what);
+    };
+
+    // The last line is an empty one that carries the number of the line
+    // that ends the text.
+    for (std::size_t l = 0; l + 1 < lines.size(); ++l)
+    {
+      const unsigned int first_line = lines[l].number;
+      std::istringstream words(lines[l].text);
       std::string        keyword;
       words >> keyword;
       std::string rest;
       std::getline(words, rest);
       rest = dealii::Utilities::trim(rest);
 
-      if (keyword == "subsection")
+      if (keyword == "subsection" && stack.empty()
+          && rest.rfind("Stage ", 0) == 0)
+      {
+        // A later stage's block: kept whole, read by apply_stage_block().
+        const std::string number = dealii::Utilities::trim(rest.substr(6));
+        if (block)
+          fail(first_line,
+               "'subsection " + rest
+                 + "' inside a stage block: stage blocks do not nest");
+        if (number.empty()
+            || number.find_first_not_of("0123456789") != std::string::npos
+            || number.size() > 3)
+          fail(first_line,
+               "'subsection " + rest
+                 + "': a stage block is 'subsection Stage N', N = 2, 3, ...");
+        StageBlock stage;
+        stage.number = std::stoi(number);
+        stage.line   = first_line;
+        const unsigned int expected
+          = blocks.empty() ? 2 : blocks.back().number + 1;
+        if (stage.number != expected)
+          fail(first_line,
+               stage.number == 1
+                 ? "'subsection Stage 1': stage 1 is the top level of the "
+                   "file; the blocks of later stages are numbered from 2"
+                 : "stage blocks are numbered 2, 3, ... in order: expected "
+                   "'subsection Stage "
+                     + std::to_string(expected) + "', found '" + rest + "'");
+        unsigned int depth = 1;
+        for (++l; l + 1 < lines.size(); ++l)
+        {
+          std::istringstream inner(lines[l].text);
+          std::string        word, after;
+          inner >> word;
+          std::getline(inner, after);
+          if (word == "subsection")
+            ++depth;
+          else if (word == "end" && dealii::Utilities::trim(after).empty()
+                   && --depth == 0)
+          {
+            stage.end_line = lines[l].number;
+            break;
+          }
+          stage.lines.push_back(lines[l]);
+        }
+        if (depth != 0)
+          fail(first_line,
+               "subsection 'Stage " + number
+                 + "' is never closed with 'end' (file ends at line "
+                 + std::to_string(lines.back().number) + ")");
+        blocks.push_back(std::move(stage));
+      }
+      else if (keyword == "subsection")
       {
         if (rest.empty())
           fail(first_line, "'subsection' without a name");
@@ -186,11 +276,20 @@ namespace sulcus
         const std::string value = dealii::Utilities::trim(rest.substr(eq + 1));
         if (entry.empty())
           fail(first_line, "'set' without an entry name");
+        // In a stage block the entries of its top level are the stage's.
+        const bool in_stage = block && stack.empty();
+        if (in_stage)
+        {
+          prm.enter_subsection("Stage");
+          stack.push_back("Stage");
+          stack_lines.push_back(first_line);
+        }
         const std::string path = join_path(stack, entry);
         if (prm.subsection_path_exists({entry}))
           fail(first_line, "'" + path + "' is a subsection, not an entry");
-        const auto previous = entry_lines.find(path);
-        if (previous != entry_lines.end())
+        const auto &seen     = block ? lines_here : entry_lines;
+        const auto  previous = seen.find(path);
+        if (previous != seen.end())
           fail(first_line,
                "entry '" + path + "' is set twice (first at line "
                  + std::to_string(previous->second) + ")");
@@ -200,6 +299,30 @@ namespace sulcus
         }
         catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
         {
+          if (in_stage)
+          {
+            // An entry of the file's top level, which a stage cannot set.
+            prm.leave_subsection();
+            stack.clear();
+            stack_lines.clear();
+            bool top_level = true;
+            try
+            {
+              prm.get(entry);
+            }
+            catch (const dealii::ExceptionBase &)
+            {
+              top_level = false;
+            }
+            if (top_level)
+              fail(first_line,
+                   "'" + entry
+                     + "' belongs to the whole run: set it at the top "
+                       "level of the file, not in a stage block");
+            prm.enter_subsection("Stage");
+            stack.push_back("Stage");
+            stack_lines.push_back(first_line);
+          }
           const auto to = moved.find(path);
           if (to != moved.end())
             fail(first_line,
@@ -222,6 +345,14 @@ namespace sulcus
                  + " is out of the range of double precision numbers "
                    "(2.2e-308 to 1.8e308 in magnitude)");
         entry_lines[path] = first_line;
+        lines_here[path]  = first_line;
+        set_here.emplace_back(path, first_line);
+        if (in_stage)
+        {
+          prm.leave_subsection();
+          stack.pop_back();
+          stack_lines.pop_back();
+        }
       }
       else if (keyword == "include")
         fail(first_line, "'include' is not supported; use one file");
@@ -237,10 +368,11 @@ namespace sulcus
       const unsigned int open_line = stack_lines.back();
       const std::string  open_name = stack.back();
       fail(open_line,
-           "subsection '" + open_name
-             + "' is never closed with 'end' (file ends at line "
-             + std::to_string(line_no) + ")");
+           "subsection '" + open_name + "' is never closed with 'end' ("
+             + (block ? "the stage block ends at line " : "file ends at line ")
+             + std::to_string(lines.back().number) + ")");
     }
+    return set_here;
   }
 
 

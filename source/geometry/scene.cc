@@ -35,6 +35,18 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  Scene<dim>::place(parallel::distributed::Triangulation<dim> &,
+                    const Placement<dim> &)
+  {
+    AssertThrow(false,
+                ExcMessage("this scene cannot be moved onto a previous "
+                           "stage (StageDescription refuses it)"));
+  }
+
+
+
+  template <int dim>
   std::vector<std::string>
   Scene<dim>::mesh_report(const Triangulation<dim> &,
                           const SurfaceDistance<dim> &) const

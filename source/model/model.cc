@@ -51,6 +51,15 @@ namespace sulcus
 
   template <int dim>
   void
+  Model<dim>::use_scene(const Scene<dim> &new_scene)
+  {
+    scene = &new_scene;
+  }
+
+
+
+  template <int dim>
+  void
   Model<dim>::initialize(const Discretisation<dim> &discretisation)
   {
     disc   = &discretisation;

@@ -123,6 +123,22 @@ namespace sulcus
 
 
   template <int dim>
+  std::vector<std::array<Point<dim>, dim>>
+  DeformedSurface<dim>::simplices() const
+  {
+    std::vector<std::array<Point<dim>, dim>> result;
+    for (const auto &f : faces)
+      if constexpr (dim == 2)
+        result.push_back({{points[f[0]], points[f[1]]}});
+      else
+        for (const auto &t : split(f))
+          result.push_back({{points[t[0]], points[t[1]], points[t[2]]}});
+    return result;
+  }
+
+
+
+  template <int dim>
   double
   DeformedSurface<dim>::measure() const
   {

@@ -5,6 +5,7 @@
 #include <sulcus/postprocess/output_schedule.h>
 #include <sulcus/postprocess/postprocessor_list.h>
 #include <sulcus/simulator/problem_parameters.h>
+#include <sulcus/simulator/stage.h>
 #include <sulcus/solver/time_integrator.h>
 
 namespace sulcus
@@ -39,6 +40,7 @@ namespace sulcus
     PostprocessorList<2>::declare_parameters(prm);
     RefinementParameters::declare_parameters(prm);
     CheckpointParameters::declare_parameters(prm);
+    StageDescription::declare_parameters(prm);
   }
 
 

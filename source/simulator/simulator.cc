@@ -23,6 +23,26 @@ namespace sulcus
 
 
   template <int dim>
+  Simulator<dim>::Simulator(std::vector<StageInput> &inputs,
+                            const std::string       &output_directory,
+                            std::ostream            &screen)
+      : context(MPI_COMM_WORLD, output_directory, screen)
+  {
+    std::vector<ParameterHandler *>      handlers;
+    std::vector<const ParameterReader *> readers;
+    for (auto &input : inputs)
+    {
+      parameters.push_back(input.parameters);
+      stages.push_back(input.description);
+      handlers.push_back(input.prm.get());
+      readers.push_back(input.reader.get());
+    }
+    prepare(handlers, readers);
+  }
+
+
+
+  template <int dim>
   Simulator<dim>::Simulator(const ProblemParameters &parameters,
                             ParameterHandler        &prm,
                             const std::string       &output_directory,
@@ -39,25 +59,49 @@ namespace sulcus
                             const std::vector<StageDescription> &stages,
                             const std::string &output_directory,
                             std::ostream      &screen)
-      : parameters(parameters)
-      , stages(stages)
+      : stages(stages)
       , context(MPI_COMM_WORLD, output_directory, screen)
+  {
+    AssertThrow(!stages.empty(), ExcMessage("a run has at least one stage"));
+    for (unsigned int k = 0; k < stages.size(); ++k)
+    {
+      AssertThrow((k == 0)
+                    == (stages[k].start == StageDescription::Start::scene),
+                  ExcMessage("stages given without their parameters: the "
+                             "first from its scene, the others continue"));
+      this->parameters.push_back(parameters);
+    }
+    prepare(std::vector<ParameterHandler *>(stages.size(), &prm),
+            std::vector<const ParameterReader *>(stages.size(), nullptr));
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::prepare(const std::vector<ParameterHandler *>      &handlers,
+                          const std::vector<const ParameterReader *> &readers)
   {
     AssertThrow(!stages.empty()
                   && stages.front().start == StageDescription::Start::scene,
                 ExcMessage("the first stage must start from its scene"));
+    prepared.resize(stages.size());
     // An input error of the dimension-dependent parameters is kept for
     // rethrow_setup_error(): thrown from here it would reach the timer's
     // destructor in flight (see there).
-    try
-    {
-      current = std::make_unique<Stage<dim>>(
-        0, stages.front(), this->parameters, prm, context);
-    }
-    catch (const InputError &)
-    {
-      setup_error = std::current_exception();
-    }
+    for (unsigned int k = 0; k < stages.size() && !setup_error; ++k)
+      if (stages[k].start != StageDescription::Start::previous)
+        try
+        {
+          prepared[k] = std::make_unique<Stage<dim>>(
+            k, stages[k], parameters[k], *handlers[k], context);
+        }
+        catch (const InputError &e)
+        {
+          setup_error = std::make_exception_ptr(
+            readers[k] != nullptr ? readers[k]->locate(e) : e);
+        }
+    current = std::move(prepared[0]);
   }
 
 
@@ -81,7 +125,14 @@ namespace sulcus
   std::vector<std::string>
   Simulator<dim>::validate_files() const
   {
-    return current->scene().validate_files(context.comm);
+    std::vector<std::string> lines
+      = current->scene().validate_files(context.comm);
+    for (unsigned int k = 1; k < stages.size(); ++k)
+      if (prepared[k])
+        for (const auto &line :
+             prepared[k]->scene().validate_files(context.comm))
+          lines.push_back("stage " + std::to_string(k + 1) + ": " + line);
+    return lines;
   }
 
 
@@ -93,7 +144,7 @@ namespace sulcus
     context.restart_clock();
     Statistics         statistics;
     unsigned int       step = 0;
-    CheckpointSchedule checkpoints(parameters.checkpoint,
+    CheckpointSchedule checkpoints(parameters.front().checkpoint,
                                    options.stop_after_step);
     // The stage to resume in, and its checkpoint.
     unsigned int     first = 0;
@@ -114,15 +165,35 @@ namespace sulcus
     }
     for (unsigned int k = 0; k < stages.size(); ++k)
     {
+      // A stage from its scene is placed onto the previous stage's
+      // surface, a reset one takes over its mesh: the previous stage is
+      // kept until the new one is built.
+      std::unique_ptr<Stage<dim>> previous;
       if (k > 0)
       {
-        AssertThrow(stages[k].start == StageDescription::Start::previous,
-                    ExcNotImplemented());
-        current
-          = std::make_unique<Stage<dim>>(k, stages[k], std::move(*current));
+        if (stages[k].start == StageDescription::Start::previous)
+          current
+            = std::make_unique<Stage<dim>>(k, stages[k], std::move(*current));
+        else
+        {
+          previous = std::move(current);
+          current  = std::move(prepared[k]);
+        }
       }
       if (k < first)
         continue;
+      if (stages.size() > 1)
+      {
+        const char *how
+          = stages[k].start == StageDescription::Start::scene
+              ? ", from its scene, t = 0 to "
+            : stages[k].start == StageDescription::Start::reset
+              ? ", from the previous stage's deformed body, t = 0 to "
+              : ", continuing the previous stage to t = ";
+        context.pcout << "sulcus: stage " << k + 1 << " of " << stages.size()
+                      << how << stages[k].end_time << ", output in "
+                      << current->output_directory() << std::endl;
+      }
       if (k == first && !directory.empty())
       {
         current->resume(directory, record);
@@ -130,7 +201,8 @@ namespace sulcus
         checkpoints.written(context.wall_time());
       }
       else
-        current->build();
+        current->build(previous.get());
+      previous.reset();
       // Opened once the first mesh exists: a mesh the import refuses
       // leaves no statistics behind.
       if (k == first)

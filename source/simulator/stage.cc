@@ -2,7 +2,9 @@
 
 #include <sulcus/base/input_error.h>
 #include <sulcus/geometry/mesh_quality.h>
+#include <sulcus/geometry/registration.h>
 #include <sulcus/geometry/scene.h>
+#include <sulcus/geometry/surface_distance.h>
 #include <sulcus/model/discretisation.h>
 #include <sulcus/output/checkpoint_mesh.h>
 #include <sulcus/postprocess/postprocessor_list.h>
@@ -71,6 +73,9 @@ namespace sulcus
       , description(description)
       , parameters(parameters)
       , context(context)
+      , directory(index == 0 ? context.output_directory
+                             : context.output_directory + "/stage-"
+                                 + std::to_string(index + 1))
       , scene_(Scene<dim>::create(prm))
       , model(std::make_unique<Model<dim>>(prm,
                                            parameters.profile,
@@ -92,6 +97,7 @@ namespace sulcus
       , description(description)
       , parameters(previous.parameters)
       , context(previous.context)
+      , directory(previous.directory)
       , scene_(std::move(previous.scene_))
       , model(std::move(previous.model))
       , integrator(std::move(previous.integrator))
@@ -103,6 +109,7 @@ namespace sulcus
       , t_end(description.end_time)
       , state(previous.state)
       , coarse_print(std::move(previous.coarse_print))
+      , placement(std::move(previous.placement))
   {
   }
 
@@ -114,16 +121,42 @@ namespace sulcus
 
 
   template <int dim>
+  const std::string &
+  Stage<dim>::output_directory() const
+  {
+    return directory;
+  }
+
+
+
+  template <int dim>
   void
-  Stage<dim>::build()
+  Stage<dim>::build(Stage *previous)
   {
     if (description.start == StageDescription::Start::previous)
       return;
+    if (description.start == StageDescription::Start::reset)
+    {
+      AssertThrow(previous != nullptr,
+                  ExcMessage("a reset stage needs the previous stage"));
+      if (context.is_root())
+        fs::create_directories(directory);
+      take_deformed_mesh(*previous);
+      attach(false);
+      make_system(false);
+      return;
+    }
+    if (context.is_root())
+      fs::create_directories(directory);
+    MPI_Barrier(context.comm);
     disc
       = std::make_unique<Discretisation<dim>>(context.comm, parameters.degree);
     {
       TimerOutput::Scope scope(context.timer, "mesh");
       scene_->create_coarse_mesh(disc->triangulation);
+      if (previous
+          && description.registration != StageDescription::Registration::none)
+        place_onto(*previous);
       coarse_print = coarse_fingerprint();
       parameters.initial_refinement.apply(disc->triangulation,
                                           *scene_,
@@ -145,15 +178,62 @@ namespace sulcus
 
   template <int dim>
   void
+  Stage<dim>::take_deformed_mesh(Stage &previous)
+  {
+    TimerOutput::Scope            scope(context.timer, "mesh");
+    TrilinosWrappers::MPI::Vector u;
+    previous.disc->reinit_ghosted(u);
+    u            = previous.integrator->solution();
+    scene_       = std::move(previous.scene_);
+    disc         = std::move(previous.disc);
+    coarse_print = previous.coarse_print;
+    placement    = previous.placement;
+    model->use_scene(*scene_);
+
+    // Each vertex of the owned and ghost cells once, by its displacement
+    // (hanging vertices by their constrained values); artificial cells are
+    // not used on this rank.
+    auto             &tria = disc->triangulation;
+    std::vector<bool> moved(tria.n_vertices(), false);
+    for (const auto &cell : disc->dof_handler.active_cell_iterators())
+      if (!cell->is_artificial())
+        for (const unsigned int v : cell->vertex_indices())
+          if (!moved[cell->vertex_index(v)])
+          {
+            moved[cell->vertex_index(v)] = true;
+            Tensor<1, dim> d;
+            for (unsigned int c = 0; c < dim; ++c)
+              d[c] = u(cell->vertex_dof_index(v, c));
+            cell->vertex(v) += d;
+          }
+    // The scene's manifolds describe the old shape: cells are straight
+    // between their moved vertices now.
+    tria.reset_all_manifolds();
+    disc->update_distance(*scene_);
+    disc->setup_dofs(*scene_);
+
+    const MeshQuality quality
+      = compute_mesh_quality(tria, scene_->outer_surface_ids());
+    std::ostringstream text;
+    text.precision(4);
+    quality.print(text, parameters.profile.thickness(0.));
+    context.pcout << "stage " << index + 1 << ": the deformed body of stage "
+                  << index << " at t = " << previous.t
+                  << " as a stress-free reference" << std::endl
+                  << text.str();
+    if (context.is_root())
+      std::ofstream(directory + "/mesh_quality.txt") << text.str();
+  }
+
+
+
+  template <int dim>
+  void
   Stage<dim>::attach(const bool resumed)
   {
     model->initialize(*disc);
-    IntegratorAccess<dim> integrator_access{*disc,
-                                            *model,
-                                            *scene_,
-                                            context.timer,
-                                            context.pcout,
-                                            context.output_directory};
+    IntegratorAccess<dim> integrator_access{
+      *disc, *model, *scene_, context.timer, context.pcout, directory};
     integrator_access.resumed = resumed;
     integrator->initialize(integrator_access);
   }
@@ -171,7 +251,7 @@ namespace sulcus
                                                       *model,
                                                       *scene_,
                                                       integrator->solution(),
-                                                      context.output_directory,
+                                                      directory,
                                                       context.pcout,
                                                       context.timer,
                                                       [&c = context]() {
@@ -208,7 +288,7 @@ namespace sulcus
           m->reinit();
           i->reinit();
         },
-        context.output_directory,
+        directory,
         context.timer,
         context.pcout,
         resumed);
@@ -231,8 +311,7 @@ namespace sulcus
     quality.print(text, parameters.profile.thickness(0.));
     context.pcout << text.str();
     if (context.is_root())
-      std::ofstream(context.output_directory + "/mesh_quality.txt")
-        << text.str();
+      std::ofstream(directory + "/mesh_quality.txt") << text.str();
     if (!(quality.min_scaled_jacobian > 0.))
     {
       std::ostringstream where;
@@ -243,6 +322,56 @@ namespace sulcus
                          + std::to_string(quality.min_scaled_jacobian) + ") at "
                          + where.str());
     }
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::place_onto(Stage &previous)
+  {
+    // The fit is computed on rank 0, which holds the previous stage's
+    // deformed surface; every rank holds the whole coarse mesh.
+    const DeformedSurface<dim> &surface = previous.access->surface();
+    std::vector<double>         numbers;
+    std::ostringstream          log;
+    if (context.is_root())
+    {
+      SurfaceDistance<dim> target;
+      target.reinit(surface.simplices());
+      const auto              ids = scene_->outer_surface_ids();
+      std::vector<bool>       seen(disc->triangulation.n_vertices(), false);
+      std::vector<Point<dim>> points;
+      for (const auto &cell : disc->triangulation.cell_iterators_on_level(0))
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary()
+              && ids.count(cell->face(f)->boundary_id()) > 0)
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+              if (!seen[cell->face(f)->vertex_index(v)])
+              {
+                seen[cell->face(f)->vertex_index(v)] = true;
+                points.push_back(cell->face(f)->vertex(v));
+              }
+      FitReport            fit;
+      const Placement<dim> p
+        = fit_placement(points,
+                        target,
+                        description.registration
+                          == StageDescription::Registration::rigid_and_scale,
+                        scene_->symmetry_plane(),
+                        fit);
+      numbers = p.to_numbers();
+      log << "stage " << index + 1 << ": placed onto the outer surface of "
+          << "stage " << index << " at t = " << previous.t << ": rotated by "
+          << p.angle() << " degrees, shifted by " << p.shift << ", scaled by "
+          << p.scale << "; rms distance of its " << fit.n_points
+          << " outer vertices " << fit.rms_before << " -> " << fit.rms_after
+          << " (" << fit.iterations << " closest-point iterations)"
+          << std::endl;
+    }
+    placement = Utilities::MPI::broadcast(context.comm, numbers, 0);
+    scene_->place(disc->triangulation, Placement<dim>::from_numbers(placement));
+    context.pcout << log.str();
   }
 
 
@@ -317,7 +446,7 @@ namespace sulcus
     StepInfo info;
     info.stage = index;
     double gi  = 1.;
-    if (description.start == StageDescription::Start::scene && !resumed)
+    if (description.start != StageDescription::Start::previous && !resumed)
     {
       state      = integrator->start(t);
       info.step  = step;
@@ -453,6 +582,8 @@ namespace sulcus
     record.set("stage.residual_norm", state.residual_norm);
     record.set("stage.wall_time", started);
     record.set("mesh.coarse", coarse_print);
+    if (!placement.empty())
+      record.set("stage.placement", placement);
     record.set("mesh.cells", disc->triangulation.n_global_active_cells());
     record.set("mesh.dofs", disc->dof_handler.n_dofs());
     record.set("run.ranks", Utilities::MPI::n_mpi_processes(context.comm));
@@ -464,6 +595,11 @@ namespace sulcus
     if (context.is_root())
     {
       copy_records(context.output_directory, partial);
+      if (directory != context.output_directory)
+      {
+        fs::create_directories(partial + "/stage");
+        copy_records(directory, partial + "/stage");
+      }
       // The record last: a folder without it is not a checkpoint.
       record.write(partial + "/" + checkpoint_record_name);
       commit_checkpoint(partial, final, checkpoints.parameters().keep);
@@ -510,7 +646,15 @@ namespace sulcus
     // The records as they were at the checkpoint: rows written after it
     // (by a run that went on, or was killed) are dropped.
     if (context.is_root())
+    {
       copy_records(directory, context.output_directory);
+      if (this->directory != context.output_directory)
+      {
+        fs::create_directories(this->directory);
+        if (fs::exists(directory + "/stage"))
+          copy_records(directory + "/stage", this->directory);
+      }
+    }
     MPI_Barrier(context.comm);
 
     disc
@@ -518,6 +662,15 @@ namespace sulcus
     {
       TimerOutput::Scope scope(context.timer, "mesh");
       scene_->create_coarse_mesh(disc->triangulation);
+      // A reset stage's cells are straight between the saved vertices.
+      if (description.start == StageDescription::Start::reset)
+        disc->triangulation.reset_all_manifolds();
+      if (record.has("stage.placement"))
+      {
+        placement = record.numbers("stage.placement");
+        scene_->place(disc->triangulation,
+                      Placement<dim>::from_numbers(placement));
+      }
       coarse_print = coarse_fingerprint();
       if (!same_fingerprint(coarse_print, record.numbers("mesh.coarse")))
         throw InputError(source,

@@ -25,3 +25,12 @@ endforeach()
 add_test(NAME shipped/parameters_documented
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/documented.sh $<TARGET_FILE:sulcus>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The checksum step of meshes/fetch.sh, against the data folder (the
+# download itself needs the network and is not tested).
+if(EXISTS "${SULCUS_DATA_DIR}/yin2025")
+  add_test(NAME shipped/mesh_checksums
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checksums.sh
+      ${CMAKE_SOURCE_DIR}/meshes/fetch.sh ${SULCUS_DATA_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

@@ -23,6 +23,8 @@ namespace sulcus
 
   template <int dim>
   class SurfaceDistance;
+  template <int dim>
+  struct Placement;
 
   /** The mirror plane x_axis = position of a half brain. */
   struct SymmetryPlane
@@ -82,6 +84,18 @@ namespace sulcus
      */
     virtual void
     fit_to_surface(parallel::distributed::Triangulation<dim> &tria);
+
+    /**
+     * Right after create_coarse_mesh(): move the coarse mesh and the
+     * scene's true surface by @p placement (a stage placed onto the
+     * previous one's result, doc/architecture.md "Stages"). Only an
+     * imported brain can be moved; the built-in scenes hold their shape in
+     * manifolds about fixed centres, and the parameters refuse to place
+     * them.
+     */
+    virtual void
+    place(parallel::distributed::Triangulation<dim> &tria,
+          const Placement<dim>                      &placement);
 
     /**
      * Lines that say what building the mesh did (the import report, the

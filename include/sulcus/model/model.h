@@ -65,6 +65,14 @@ namespace sulcus
     ~Model();
 
     /**
+     * Use @p scene instead of the one given to the constructor (a stage
+     * that takes over the previous stage's mesh and scene); before
+     * initialize().
+     */
+    void
+    use_scene(const Scene<dim> &scene);
+
+    /**
      * Attach to @p discretisation (once); then reinit() after every mesh
      * change.
      */

@@ -38,6 +38,13 @@ namespace sulcus
            const TrilinosWrappers::MPI::Vector &ghosted_u,
            const std::set<types::boundary_id>  &ids);
 
+    /**
+     * The faces as segments (2D) or triangles (3D, each quadrilateral
+     * split in two as for measure()), for a SurfaceDistance.
+     */
+    std::vector<std::array<Point<dim>, dim>>
+    simplices() const;
+
     /** Perimeter (2D) or area (3D, quads split in two triangles). */
     double
     measure() const;

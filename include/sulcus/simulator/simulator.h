@@ -6,7 +6,9 @@
 #include <sulcus/simulator/problem_parameters.h>
 #include <sulcus/simulator/run_context.h>
 #include <sulcus/simulator/stage.h>
+#include <sulcus/simulator/stage_input.h>
 
+#include <deque>
 #include <exception>
 #include <memory>
 #include <ostream>
@@ -29,17 +31,23 @@ namespace sulcus
 
   /**
    * The top level of a run: a sequence of stages, each starting from its
-   * scene or from the previous stage's state, integrated to its end time
-   * and handed on (doc/architecture.md). Today the parameter file
-   * describes one stage; statistics.csv numbers the stages in its `stage`
-   * column. Everything is parsed in the constructor, before any mesh
-   * exists, so that a bad entry stops the run at once.
+   * scene (placed onto the previous stage's result) or from the previous
+   * stage's state, integrated to its end time and handed on
+   * (doc/architecture.md, "Stages"); statistics.csv numbers the stages in
+   * its `stage` column. Every stage is parsed in the constructor, before
+   * any mesh exists, so that a bad entry of any stage stops the run at
+   * once.
    */
   template <int dim>
   class Simulator
   {
   public:
-    /** @p prm holds the parsed parameter file. */
+    /** The stages of a parameter file (read_stages()). */
+    Simulator(std::vector<StageInput> &stages,
+              const std::string       &output_directory,
+              std::ostream            &screen);
+
+    /** @p prm holds the parsed parameter file of one stage. */
     Simulator(const ProblemParameters &parameters,
               ParameterHandler        &prm,
               const std::string       &output_directory,
@@ -88,9 +96,21 @@ namespace sulcus
     write_mesh();
 
   private:
-    ProblemParameters             parameters;
+    /**
+     * Parse the stages: those from their scene are made here (the stage
+     * with parameters parameters[k] from @p handlers[k], its errors located
+     * by @p readers[k] if there is one).
+     */
+    void
+    prepare(const std::vector<ParameterHandler *>      &handlers,
+            const std::vector<const ParameterReader *> &readers);
+
+    /** One per stage; a deque, since each Stage refers to its entry. */
+    std::deque<ProblemParameters> parameters;
     std::vector<StageDescription> stages;
     RunContext                    context;
+    /** The stages from their scene, parsed and not yet built. */
+    std::vector<std::unique_ptr<Stage<dim>>> prepared;
     /** The stage being built or run (the first one after construction). */
     std::unique_ptr<Stage<dim>> current;
     /** An InputError met by the constructor, for rethrow_setup_error(). */

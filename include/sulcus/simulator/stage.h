@@ -8,6 +8,7 @@
 #include <sulcus/output/statistics.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace sulcus
   class Discretisation;
   template <int dim>
   class MeshAdaptor;
+  template <int dim>
+  struct Placement;
   template <int dim>
   class PostprocessAccess;
   template <int dim>
@@ -30,23 +33,65 @@ namespace sulcus
   class RunContext;
   struct StepReport;
 
-  /** How a stage of a run begins and how long it grows. */
+  /**
+   * How a stage of a run begins and how long it grows: subsection `Stage`
+   * of its parameters (doc/architecture.md, "Stages").
+   */
   struct StageDescription
   {
     enum class Start
     {
-      /** A fresh, stress-free body on the scene's mesh. */
+      /**
+       * A fresh, stress-free body on the stage's own scene (for a later
+       * MRI, its mesh file), its clock from t = 0 (`Start = scene`).
+       */
       scene,
       /**
        * The previous stage's state carried on unchanged: mesh,
-       * displacement, per-point state, step control ("carry everything";
-       * the same run as one longer stage).
+       * displacement, per-point state, step control, the clock going on
+       * ("carry everything"; the same run as one longer stage;
+       * `Start = continue`).
        */
-      previous
+      previous,
+      /**
+       * The previous stage's deformed body as a new, stress-free reference
+       * on the same mesh: its vertices moved by the displacement (exact for
+       * Q1, without adaptivity), with the stage's own model and clock from
+       * t = 0 (`Start = reset`).
+       */
+      reset
     };
-    Start  start    = Start::scene;
-    double end_time = 1.;
+
+    /**
+     * How a stage from its scene is placed onto the previous stage's
+     * deformed outer surface (Registration).
+     */
+    enum class Registration
+    {
+      /** Where its scene puts it. */
+      none,
+      /** Rotated and translated (a half brain: translated in its plane). */
+      rigid,
+      /** Also scaled. */
+      rigid_and_scale
+    };
+
+    Start        start        = Start::scene;
+    Registration registration = Registration::none;
+    double       end_time     = 1.;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+
+    /**
+     * Read subsection `Stage` and the end time; @p first says whether this
+     * is the first stage of the run.
+     */
+    void
+    parse_parameters(ParameterHandler &prm, bool first);
   };
+
+
 
   /**
    * One stage of a run: its scene, discretisation, model, time integrator,
@@ -81,10 +126,21 @@ namespace sulcus
     /**
      * Build the mesh (scene, initial refinement, quality report), the
      * system and the initial adaptive refinement (a stage from the scene;
-     * nothing for a continued one).
+     * nothing for a continued one). A stage after the first is placed
+     * onto the deformed outer surface of @p previous first, as its
+     * Registration says.
      */
     void
-    build();
+    build(Stage *previous = nullptr);
+
+    /**
+     * The folder of the stage's own output (surfaces, solutions, mesh
+     * quality): the run's output directory for the first stage and the
+     * stages that continue it, `stage-N` in it for a later stage from its
+     * scene. statistics.csv is the run's.
+     */
+    const std::string &
+    output_directory() const;
 
     /**
      * Instead of build(): the mesh, the state and the step control of the
@@ -123,6 +179,20 @@ namespace sulcus
   private:
     void
     report_mesh() const;
+
+    /**
+     * Move the new coarse mesh onto the deformed outer surface of
+     * @p previous (Registration) and log the fit.
+     */
+    void
+    place_onto(Stage &previous);
+
+    /**
+     * Take over the mesh and scene of @p previous and move the mesh to
+     * its deformed configuration (Start = reset).
+     */
+    void
+    take_deformed_mesh(Stage &previous);
 
     /** Attach the model and the integrator to the new discretisation. */
     void
@@ -166,6 +236,7 @@ namespace sulcus
     StageDescription                        description;
     const ProblemParameters                &parameters;
     RunContext                             &context;
+    std::string                             directory;
     std::unique_ptr<Scene<dim>>             scene_;
     std::unique_ptr<Model<dim>>             model;
     std::unique_ptr<TimeIntegrator<dim>>    integrator;
@@ -178,6 +249,8 @@ namespace sulcus
     Assembly                                state;
     /** coarse_fingerprint() of the stage's coarse mesh. */
     std::vector<double> coarse_print;
+    /** The placement of the coarse mesh (Placement::to_numbers()). */
+    std::vector<double> placement;
     bool                resumed  = false;
     bool                stopped_ = false;
   };

@@ -1,8 +1,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/input_error.h>
+#include <sulcus/geometry/registration.h>
 #include <sulcus/geometry/scenes/imported_brain_scene.h>
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/geometry/surface_snap.h>
@@ -74,17 +76,7 @@ namespace sulcus
       if (mesh.has_symmetry)
         plane = SymmetryPlane{mesh.symmetry_axis, mesh.symmetry_position};
       tria.create_triangulation(mesh.vertices, mesh.cells, SubCellData());
-
-      Point<dim> lo = mesh.vertices.front(), hi = lo;
-      for (const auto &p : mesh.vertices)
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          lo[d] = std::min(lo[d], p[d]);
-          hi[d] = std::max(hi[d], p[d]);
-        }
-      centre      = Point<dim>((lo + hi) / 2.);
-      half_extent = (hi - lo) / 2.;
-      supports.set_length_scale(length_scale());
+      measure_box(tria);
 
       // The outer surface is snapped onto the input surface after every
       // refinement (see SurfaceSnap); the cut face of a half brain is flat.
@@ -113,6 +105,55 @@ namespace sulcus
                                               plane ? plane->position : 0.);
     }
     (void)tria;
+  }
+
+
+
+  template <int dim>
+  void
+  ImportedBrainScene<dim>::measure_box(const Triangulation<dim> &tria)
+  {
+    const auto &vertices = tria.get_vertices();
+    Point<dim>  lo = vertices.front(), hi = lo;
+    for (const auto &p : vertices)
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        lo[d] = std::min(lo[d], p[d]);
+        hi[d] = std::max(hi[d], p[d]);
+      }
+    centre      = Point<dim>((lo + hi) / 2.);
+    half_extent = (hi - lo) / 2.;
+    supports.set_length_scale(length_scale());
+  }
+
+
+
+  template <int dim>
+  void
+  ImportedBrainScene<dim>::place(
+    parallel::distributed::Triangulation<dim> &tria,
+    const Placement<dim>                      &placement)
+  {
+    if constexpr (dim == 3)
+    {
+      // Every rank holds the whole coarse mesh: each moves all of it.
+      GridTools::transform([&](const Point<dim> &x) { return placement(x); },
+                           tria);
+      measure_box(tria);
+      std::vector<std::array<Point<3>, 3>> moved
+        = snapper->surface().simplices();
+      for (auto &triangle : moved)
+        for (auto &p : triangle)
+          p = placement(p);
+      auto surface = std::make_shared<SurfaceDistance<3>>();
+      surface->reinit(moved);
+      snapper = std::make_shared<SurfaceSnap>(surface,
+                                              plane.has_value(),
+                                              plane ? plane->axis : 0,
+                                              plane ? plane->position : 0.);
+    }
+    (void)tria;
+    (void)placement;
   }
 
 

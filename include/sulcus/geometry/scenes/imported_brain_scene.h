@@ -54,6 +54,10 @@ namespace sulcus
      * the maxima are (so that a distance that does not fall under
      * refinement can be traced to the feature that holds it).
      */
+    void
+    place(parallel::distributed::Triangulation<dim> &tria,
+          const Placement<dim>                      &placement) override;
+
     std::vector<std::string>
     mesh_report(const Triangulation<dim>   &tria,
                 const SurfaceDistance<dim> &boundary) const override;
@@ -76,6 +80,10 @@ namespace sulcus
     symmetry_plane() const override;
 
   private:
+    /** The centre and half extent of the bounding box of @p tria. */
+    void
+    measure_box(const Triangulation<dim> &tria);
+
     MeshImportParameters         import;
     std::vector<std::string>     report;
     std::optional<SymmetryPlane> plane;

@@ -1,0 +1,321 @@
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <sulcus/geometry/registration.h>
+#include <sulcus/geometry/surface_distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sulcus
+{
+  template <int dim>
+  double
+  Placement<dim>::angle() const
+  {
+    // The trace of a rotation is 1 + 2 cos θ in 3D and 2 cos θ in 2D.
+    const double c
+      = dim == 3 ? (trace(rotation) - 1.) / 2. : trace(rotation) / 2.;
+    return std::acos(std::clamp(c, -1., 1.)) * 180. / M_PI;
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  Placement<dim>::to_numbers() const
+  {
+    std::vector<double> numbers{scale};
+    for (unsigned int i = 0; i < dim; ++i)
+    {
+      numbers.push_back(shift[i]);
+      for (unsigned int j = 0; j < dim; ++j)
+        numbers.push_back(rotation[i][j]);
+    }
+    return numbers;
+  }
+
+
+
+  template <int dim>
+  Placement<dim>
+  Placement<dim>::from_numbers(const std::vector<double> &numbers)
+  {
+    AssertThrow(numbers.size() == 1 + dim * (dim + 1),
+                ExcMessage("a placement has 1 + dim (dim + 1) numbers"));
+    Placement    p;
+    unsigned int k = 0;
+    p.scale        = numbers[k++];
+    for (unsigned int i = 0; i < dim; ++i)
+    {
+      p.shift[i] = numbers[k++];
+      for (unsigned int j = 0; j < dim; ++j)
+        p.rotation[i][j] = numbers[k++];
+    }
+    return p;
+  }
+
+
+
+  namespace
+  {
+    /** Length of a segment, area of a triangle. */
+    template <int dim>
+    double
+    simplex_size(const std::array<Point<dim>, dim> &s)
+    {
+      if constexpr (dim == 2)
+        return s[0].distance(s[1]);
+      else
+        return cross_product_3d(s[1] - s[0], s[2] - s[0]).norm() / 2.;
+    }
+
+    /** The centroid of the target's simplices, weighted by their size. */
+    template <int dim>
+    Point<dim>
+    surface_centroid(const SurfaceDistance<dim> &target)
+    {
+      Point<dim> sum;
+      double     weight = 0.;
+      for (const auto &s : target.simplices())
+      {
+        const double w = simplex_size<dim>(s);
+        Point<dim>   c;
+        for (const auto &p : s)
+          c += p / double(dim);
+        sum += w * c;
+        weight += w;
+      }
+      return weight > 0. ? Point<dim>(sum / weight) : Point<dim>();
+    }
+
+    /** The size (length or area) of the target surface. */
+    template <int dim>
+    double
+    target_measure(const SurfaceDistance<dim> &target)
+    {
+      double sum = 0.;
+      for (const auto &s : target.simplices())
+        sum += simplex_size<dim>(s);
+      return sum;
+    }
+
+    /**
+     * The rotation R of det 1 that maximises tr(R^T C), C the
+     * cross-covariance (Umeyama's SVD solution), and tr(D S) for the scale.
+     */
+    template <int dim>
+    std::pair<Tensor<2, dim>, double>
+    best_rotation(const Tensor<2, dim> &C)
+    {
+      LAPACKFullMatrix<double> m(dim, dim);
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          m(i, j) = C[i][j];
+      m.compute_svd();
+      const auto    &U = m.get_svd_u();
+      const auto    &V = m.get_svd_vt();
+      Tensor<2, dim> u, vt;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+        {
+          u[i][j]  = U(i, j);
+          vt[i][j] = V(i, j);
+        }
+      // Exclude the reflection: flip the weakest direction if need be.
+      const double   sign = determinant(u) * determinant(vt) < 0. ? -1. : 1.;
+      Tensor<2, dim> s    = unit_symmetric_tensor<dim>();
+      s[dim - 1][dim - 1] = sign;
+      double trace_ds     = 0.;
+      for (unsigned int i = 0; i < dim; ++i)
+        trace_ds += m.singular_value(i) * s[i][i];
+      return {u * s * vt, trace_ds};
+    }
+  } // namespace
+
+
+
+  namespace
+  {
+    /** Second moments of the target surface about its centroid. */
+    template <int dim>
+    SymmetricTensor<2, dim>
+    surface_moments(const SurfaceDistance<dim> &target, const Point<dim> &c)
+    {
+      SymmetricTensor<2, dim> m;
+      for (const auto &s : target.simplices())
+      {
+        const double w = simplex_size<dim>(s);
+        for (const auto &p : s)
+          m += (w / dim) * symmetrize(outer_product(p - c, p - c));
+      }
+      return m;
+    }
+
+    /** The proper rotations that take the principal axes of @p a onto
+     * those of @p b, each axis either way. */
+    template <int dim>
+    std::vector<Tensor<2, dim>>
+    axis_alignments(const SymmetricTensor<2, dim> &a,
+                    const SymmetricTensor<2, dim> &b)
+    {
+      const auto                  ea = eigenvectors(a), eb = eigenvectors(b);
+      std::vector<Tensor<2, dim>> result;
+      for (unsigned int signs = 0; signs < (1u << dim); ++signs)
+      {
+        Tensor<2, dim> R;
+        for (unsigned int k = 0; k < dim; ++k)
+          R += ((signs >> k) & 1 ? -1. : 1.)
+               * outer_product(eb[k].second, ea[k].second);
+        if (determinant(R) > 0.)
+          result.push_back(R);
+      }
+      return result;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Placement<dim>
+  fit_placement(const std::vector<Point<dim>>      &points,
+                const SurfaceDistance<dim>         &target,
+                const bool                          scale,
+                const std::optional<SymmetryPlane> &plane,
+                FitReport                          &report,
+                const unsigned int                  max_iterations)
+  {
+    AssertThrow(!points.empty(), ExcMessage("no points to place"));
+    const double n = points.size();
+    Point<dim>   x_mean;
+    for (const auto &x : points)
+      x_mean += x / n;
+    SymmetricTensor<2, dim> x_moments;
+    for (const auto &x : points)
+      x_moments += symmetrize(outer_product(x - x_mean, x - x_mean)) / n;
+    const double x_spread = trace(x_moments);
+
+    const auto mismatch = [&](const Placement<dim> &p)
+    {
+      double sum = 0.;
+      for (const auto &x : points)
+      {
+        const double d = target.distance(p(x));
+        sum += d * d / n;
+      }
+      return std::sqrt(sum);
+    };
+
+    // Closest-point iterations from @p placement, at most @p iterations.
+    std::vector<Point<dim>> closest(points.size());
+    const auto              iterate
+      = [&](Placement<dim> &placement, const unsigned int iterations)
+    {
+      double       last = mismatch(placement);
+      unsigned int done = 0;
+      for (; done < iterations; ++done)
+      {
+        for (std::size_t i = 0; i < points.size(); ++i)
+          closest[i] = target.closest_point(placement(points[i]));
+        Point<dim> y_mean;
+        for (const auto &y : closest)
+          y_mean += y / n;
+        Tensor<2, dim> C;
+        double         along = 0.;
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+          const Tensor<1, dim> dx = points[i] - x_mean,
+                               dy = closest[i] - y_mean;
+          C += outer_product(dy, dx) / n;
+          along += dx * dy / n;
+        }
+        Placement<dim> next;
+        if (plane)
+        {
+          next.scale = scale ? along / x_spread : 1.;
+          next.shift = y_mean - next.scale * x_mean;
+          // The plane x_a = p onto itself.
+          next.shift[plane->axis] = plane->position * (1. - next.scale);
+        }
+        else
+        {
+          const auto [R, trace_ds] = best_rotation(C);
+          next.rotation            = R;
+          next.scale               = scale ? trace_ds / x_spread : 1.;
+          next.shift = y_mean - next.scale * (next.rotation * x_mean);
+        }
+        // Each iteration can only lower the mismatch (closest points,
+        // then the best transform for them); stop once it no longer does.
+        const double now = mismatch(next);
+        if (now > last)
+          break;
+        placement          = next;
+        const bool settled = last - now <= 1e-12 * std::max(last, 1e-300);
+        last               = now;
+        if (settled)
+          break;
+      }
+      return std::make_pair(last, done);
+    };
+
+    // Starts: the centroids matched, and (but for a half brain) each
+    // alignment of the principal axes, the scale matched too if asked.
+    const Point<dim> y_mean = surface_centroid(target);
+    const auto       y_moments
+      = surface_moments(target, y_mean) / target_measure(target);
+    std::vector<Placement<dim>> starts(1);
+    if (!plane)
+      for (const auto &R : axis_alignments(x_moments, y_moments))
+      {
+        starts.emplace_back();
+        starts.back().rotation = R;
+      }
+    for (auto &start : starts)
+    {
+      if (scale)
+        start.scale = std::sqrt(trace(y_moments) / x_spread);
+      start.shift = y_mean - start.scale * (start.rotation * x_mean);
+      if (plane)
+        start.shift[plane->axis] = plane->position * (1. - start.scale);
+    }
+    report            = FitReport();
+    report.n_points   = points.size();
+    report.rms_before = mismatch(Placement<dim>());
+    // A few iterations from each start; the best goes on.
+    Placement<dim> best;
+    double         best_rms = std::numeric_limits<double>::max();
+    for (auto &start : starts)
+    {
+      const double rms = iterate(start, 10).first;
+      if (rms < best_rms)
+      {
+        best_rms = rms;
+        best     = start;
+      }
+    }
+    const auto [rms, iterations] = iterate(best, max_iterations);
+    report.rms_after             = rms;
+    report.iterations            = 10 + iterations;
+    return best;
+  }
+
+
+
+  template struct Placement<2>;
+  template struct Placement<3>;
+  template Placement<2>
+  fit_placement(const std::vector<Point<2>> &,
+                const SurfaceDistance<2> &,
+                bool,
+                const std::optional<SymmetryPlane> &,
+                FitReport &,
+                unsigned int);
+  template Placement<3>
+  fit_placement(const std::vector<Point<3>> &,
+                const SurfaceDistance<3> &,
+                bool,
+                const std::optional<SymmetryPlane> &,
+                FitReport &,
+                unsigned int);
+} // namespace sulcus
