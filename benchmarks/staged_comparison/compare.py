@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Compares the stages of sulcus runs with the real surfaces of the same age.
+
+    compare.py MORPH OUT_DIR RUN_DIR TARGET [TARGET ...]
+
+MORPH is the sulcus-morph executable, RUN_DIR a sulcus output folder of a
+staged run: stage 1's final surface is RUN_DIR/surface-final.ply, stage k's
+RUN_DIR/stage-k/surface-final.ply (doc/architecture.md, "Stages"); TARGET k
+is the real surface to compare stage k with. For each stage it writes a row
+of OUT_DIR/comparison.csv (appended; the run is named by its folder):
+GI, the SI histogram peaks and class fractions of the simulated and the
+real surface, and their similarity on disk maps (s_p1, s_p2, s_inf, r and
+the distribution distance) with the spin-test null (z and p of s_p1 and
+s_p2), plus two pictures coloured by shape index to put side by side,
+OUT_DIR/RUN-stage-k-si.png and OUT_DIR/TARGET-si.png."""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+CLASSES = ["sulcal_pit", "sulcal_saddle", "saddle", "gyral_saddle", "gyral_node"]
+
+
+def morph(exe, *arguments):
+    """The JSON sulcus-morph prints for the arguments (exit on failure)."""
+    run = subprocess.run([exe, *arguments, "--json"], capture_output=True,
+                         text=True)
+    if run.returncode != 0:
+        sys.exit("compare.py: sulcus-morph %s failed: %s"
+                 % (" ".join(arguments), run.stderr.strip()))
+    return json.loads(run.stdout)
+
+
+def picture(exe, surface, png):
+    run = subprocess.run([exe, "curvature", surface, "--repair", "--png", png,
+                          "--view", "z"], capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit("compare.py: no picture of %s: %s" % (surface,
+                                                       run.stderr.strip()))
+
+
+def surface_columns(prefix, stats):
+    peaks = stats["si_peaks"] + [None, None]
+    row = {prefix + "gi": stats["gyrification_index"],
+           prefix + "si_peak_1": peaks[0], prefix + "si_peak_2": peaks[1]}
+    for c in CLASSES:
+        row[prefix + c] = stats["si_fractions"][c]
+    return row
+
+
+def main():
+    if len(sys.argv) < 5:
+        sys.exit(__doc__)
+    exe, out, run_dir, targets = sys.argv[1], sys.argv[2], sys.argv[3], \
+        sys.argv[4:]
+    os.makedirs(out, exist_ok=True)
+    name = os.path.basename(os.path.normpath(run_dir))
+    rows = []
+    for k, target in enumerate(targets, start=1):
+        folder = run_dir if k == 1 else os.path.join(run_dir, "stage-%d" % k)
+        surface = os.path.join(folder, "surface-final.ply")
+        if not os.path.exists(surface):
+            sys.exit("compare.py: %s: no such surface (stage %d of %s)"
+                     % (surface, k, run_dir))
+        row = {"run": name, "stage": k, "surface": surface,
+               "target": os.path.basename(target)}
+        row.update(surface_columns("sim_", morph(exe, "stats", surface,
+                                                 "--repair")))
+        row.update(surface_columns("real_", morph(exe, "stats", target,
+                                                  "--repair")))
+        s = morph(exe, "similarity", surface, target, "--repair")
+        for key in ["s_p1", "s_p2", "s_pinf", "r", "distribution_distance"]:
+            row[key] = s[key]
+        for key in ["s_p1", "s_p2"]:
+            row[key + "_null_z"] = s["spin_test"][key]["z"]
+            row[key + "_null_p"] = s["spin_test"][key]["p_value"]
+        picture(exe, surface, os.path.join(out, "%s-stage-%d-si.png"
+                                           % (name, k)))
+        stem = os.path.splitext(os.path.basename(target))[0]
+        picture(exe, target, os.path.join(out, stem + "-si.png"))
+        rows.append(row)
+    table = os.path.join(out, "comparison.csv")
+    new = not os.path.exists(table)
+    with open(table, "a", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        if new:
+            writer.writeheader()
+        writer.writerows(rows)
+    for row in rows:
+        print("%s stage %d vs %s: GI %.3f (real %.3f), s_p1 %.3f (null z "
+              "%.2f), s_p2 %.3f (null z %.2f)"
+              % (row["run"], row["stage"], row["target"], row["sim_gi"],
+                 row["real_gi"], row["s_p1"], row["s_p1_null_z"], row["s_p2"],
+                 row["s_p2_null_z"]))
+
+
+main()
