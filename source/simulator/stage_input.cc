@@ -40,7 +40,8 @@ namespace sulcus
       "only translated in its plane; 'rigid and scale' scales it too, and "
       "the stage's lengths, such as the thickness, are then in the placed "
       "coordinates). auto: rigid for an imported brain, none for a "
-      "built-in scene, which cannot be moved. The fit is logged.");
+      "built-in scene, which cannot be moved. The fit is logged. Stages "
+      "that do not start from their scene, and the first, ignore it.");
     prm.leave_subsection();
   }
 
@@ -64,11 +65,9 @@ namespace sulcus
       throw InputError("Stage/Start",
                        "the first stage has no previous stage to " + from
                          + ": it starts from its scene");
-    if (start != Start::scene && place != "auto")
-      throw InputError("Stage/Registration",
-                       "only a stage from its scene is placed onto the "
-                       "previous one");
-    if (place == "auto")
+    // Only a later stage from its scene is placed (a later stage may
+    // inherit the entry from one that was).
+    if (place == "auto" || first || start != Start::scene)
       registration = (first || !imported || start != Start::scene)
                        ? Registration::none
                        : Registration::rigid;
