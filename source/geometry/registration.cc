@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace sulcus
 {
@@ -196,28 +197,31 @@ namespace sulcus
       x_moments += symmetrize(outer_product(x - x_mean, x - x_mean)) / n;
     const double x_spread = trace(x_moments);
 
-    const auto mismatch = [&](const Placement<dim> &p)
+    // The closest points of the placed points and their rms distance.
+    const auto project
+      = [&](const Placement<dim> &p, std::vector<Point<dim>> &y)
     {
       double sum = 0.;
-      for (const auto &x : points)
+      y.resize(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i)
       {
-        const double d = target.distance(p(x));
-        sum += d * d / n;
+        const Point<dim> x = p(points[i]);
+        y[i]               = target.closest_point(x);
+        sum += (y[i] - x).norm_square() / n;
       }
       return std::sqrt(sum);
     };
 
     // Closest-point iterations from @p placement, at most @p iterations.
-    std::vector<Point<dim>> closest(points.size());
+    std::vector<Point<dim>> closest, next_closest;
     const auto              iterate
       = [&](Placement<dim> &placement, const unsigned int iterations)
     {
-      double       last = mismatch(placement);
-      unsigned int done = 0;
-      for (; done < iterations; ++done)
+      double       last    = project(placement, closest);
+      unsigned int done    = 0;
+      bool         settled = false;
+      for (; done < iterations && !settled; ++done)
       {
-        for (std::size_t i = 0; i < points.size(); ++i)
-          closest[i] = target.closest_point(placement(points[i]));
         Point<dim> y_mean;
         for (const auto &y : closest)
           y_mean += y / n;
@@ -247,16 +251,16 @@ namespace sulcus
         }
         // Each iteration can only lower the mismatch (closest points,
         // then the best transform for them); stop once it no longer does.
-        const double now = mismatch(next);
-        if (now > last)
-          break;
-        placement          = next;
-        const bool settled = last - now <= 1e-12 * std::max(last, 1e-300);
-        last               = now;
-        if (settled)
-          break;
+        const double now = project(next, next_closest);
+        settled          = now >= last - 1e-12 * std::max(last, 1e-300);
+        if (now <= last)
+        {
+          placement = next;
+          last      = now;
+          std::swap(closest, next_closest);
+        }
       }
-      return std::make_pair(last, done);
+      return std::make_tuple(last, done, settled);
     };
 
     // Starts: the centroids matched, and (but for a half brain) each
@@ -281,22 +285,23 @@ namespace sulcus
     }
     report            = FitReport();
     report.n_points   = points.size();
-    report.rms_before = mismatch(Placement<dim>());
+    report.rms_before = project(Placement<dim>(), closest);
     // A few iterations from each start; the best goes on.
     Placement<dim> best;
     double         best_rms = std::numeric_limits<double>::max();
     for (auto &start : starts)
     {
-      const double rms = iterate(start, 10).first;
+      const double rms = std::get<0>(iterate(start, 10));
       if (rms < best_rms)
       {
         best_rms = rms;
         best     = start;
       }
     }
-    const auto [rms, iterations] = iterate(best, max_iterations);
-    report.rms_after             = rms;
-    report.iterations            = 10 + iterations;
+    const auto [rms, iterations, settled] = iterate(best, max_iterations);
+    report.rms_after                      = rms;
+    report.iterations                     = 10 + iterations;
+    report.converged                      = settled;
     return best;
   }
 

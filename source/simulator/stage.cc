@@ -366,7 +366,9 @@ namespace sulcus
           << p.angle() << " degrees, shifted by " << p.shift << ", scaled by "
           << p.scale << "; rms distance of its " << fit.n_points
           << " outer vertices " << fit.rms_before << " -> " << fit.rms_after
-          << " (" << fit.iterations << " closest-point iterations)"
+          << (fit.converged ? ""
+                            : " (closest-point iterations stopped at "
+                                + std::to_string(fit.iterations) + ")")
           << std::endl;
     }
     placement = Utilities::MPI::broadcast(context.comm, numbers, 0);

@@ -45,10 +45,13 @@ namespace sulcus
   /** How well a Placement fits: root mean square closest-point distances. */
   struct FitReport
   {
-    double       rms_before = 0.;
-    double       rms_after  = 0.;
+    double rms_before = 0.;
+    double rms_after  = 0.;
+    /** Closest-point iterations: 10 from each start, then the best's. */
     unsigned int iterations = 0;
-    unsigned int n_points   = 0;
+    /** Whether the last iteration no longer lowered the mismatch. */
+    bool         converged = false;
+    unsigned int n_points  = 0;
   };
 
   /**
@@ -68,7 +71,7 @@ namespace sulcus
                 bool                                scale,
                 const std::optional<SymmetryPlane> &plane,
                 FitReport                          &report,
-                unsigned int                        max_iterations = 100);
+                unsigned int                        max_iterations = 1000);
 } // namespace sulcus
 
 #endif
