@@ -163,6 +163,11 @@ namespace sulcus
                            + ", the parameter file has "
                            + std::to_string(stages.size()) + " stage(s)");
     }
+    // The files of the later stages are read and checked now (the first
+    // stage's at once by its build), not after hours of the stages before.
+    for (unsigned int k = std::max(first, 1u); k < stages.size(); ++k)
+      if (prepared[k])
+        prepared[k]->scene().validate_files(context.comm);
     for (unsigned int k = 0; k < stages.size(); ++k)
     {
       // A stage from its scene is placed onto the previous stage's
