@@ -107,9 +107,7 @@ namespace
                 || stage.description.start != StageDescription::Start::previous)
             {
               const std::string folder
-                = stage.number == 1
-                    ? output_dir
-                    : output_dir + "/stage-" + std::to_string(stage.number);
+                = stage_directory(output_dir, stage.number);
               std::filesystem::create_directories(folder);
               std::ofstream used(folder + "/parameters.prm");
               stage.prm->print_parameters(used, ParameterHandler::ShortPRM);

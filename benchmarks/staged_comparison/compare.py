@@ -63,7 +63,9 @@ def main():
         if not os.path.exists(surface):
             sys.exit("compare.py: %s: no such surface (stage %d of %s)"
                      % (surface, k, run_dir))
-        row = {"run": name, "stage": k, "surface": surface,
+        # Named inside the run folder, so that the table names no machine.
+        row = {"run": name, "stage": k,
+               "surface": os.path.relpath(surface, run_dir),
                "target": os.path.basename(target)}
         row.update(surface_columns("sim_", morph(exe, "stats", surface,
                                                  "--repair")))

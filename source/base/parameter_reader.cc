@@ -35,6 +35,18 @@ namespace sulcus
     }
 
 
+    /** The first word of a line and the rest, trimmed. */
+    std::pair<std::string, std::string>
+    split_keyword(const std::string &text)
+    {
+      std::istringstream words(text);
+      std::string        keyword, rest;
+      words >> keyword;
+      std::getline(words, rest);
+      return {keyword, dealii::Utilities::trim(rest)};
+    }
+
+
     /** "A/B/C" from a subsection stack and an entry name. */
     std::string
     join_path(const std::vector<std::string> &stack, const std::string &name)
@@ -132,8 +144,7 @@ namespace sulcus
       if (!stripped.empty())
         lines.push_back({first_line, stripped});
     }
-    lines.push_back({line_no, ""});
-    apply(lines, false);
+    apply(lines, line_no, false);
   }
 
 
@@ -149,15 +160,15 @@ namespace sulcus
   std::vector<std::pair<std::string, unsigned int>>
   ParameterReader::apply_stage_block(const StageBlock &block)
   {
-    std::vector<Line> lines = block.lines;
-    lines.push_back({block.end_line, ""});
-    return apply(lines, true);
+    return apply(block.lines, block.end_line, true);
   }
 
 
 
   std::vector<std::pair<std::string, unsigned int>>
-  ParameterReader::apply(const std::vector<Line> &lines, const bool block)
+  ParameterReader::apply(const std::vector<Line> &lines,
+                         const unsigned int       last_line,
+                         const bool               block)
   {
     std::vector<std::string>                          stack;
     std::vector<unsigned int>                         stack_lines;
@@ -173,17 +184,10 @@ namespace sulcus
       throw InputError(file, line, what);
     };
 
-    // The last line is an empty one that carries the number of the line
-    // that ends the text.
-    for (std::size_t l = 0; l + 1 < lines.size(); ++l)
+    for (std::size_t l = 0; l < lines.size(); ++l)
     {
       const unsigned int first_line = lines[l].number;
-      std::istringstream words(lines[l].text);
-      std::string        keyword;
-      words >> keyword;
-      std::string rest;
-      std::getline(words, rest);
-      rest = dealii::Utilities::trim(rest);
+      const auto [keyword, rest]    = split_keyword(lines[l].text);
 
       if (keyword == "subsection" && stack.empty()
           && rest.rfind("Stage ", 0) == 0)
@@ -214,16 +218,12 @@ namespace sulcus
                    "'subsection Stage "
                      + std::to_string(expected) + "', found '" + rest + "'");
         unsigned int depth = 1;
-        for (++l; l + 1 < lines.size(); ++l)
+        for (++l; l < lines.size(); ++l)
         {
-          std::istringstream inner(lines[l].text);
-          std::string        word, after;
-          inner >> word;
-          std::getline(inner, after);
+          const auto [word, after] = split_keyword(lines[l].text);
           if (word == "subsection")
             ++depth;
-          else if (word == "end" && dealii::Utilities::trim(after).empty()
-                   && --depth == 0)
+          else if (word == "end" && after.empty() && --depth == 0)
           {
             stage.end_line = lines[l].number;
             break;
@@ -234,7 +234,7 @@ namespace sulcus
           fail(first_line,
                "subsection 'Stage " + number
                  + "' is never closed with 'end' (file ends at line "
-                 + std::to_string(lines.back().number) + ")");
+                 + std::to_string(last_line) + ")");
         blocks.push_back(std::move(stage));
       }
       else if (keyword == "subsection")
@@ -370,7 +370,7 @@ namespace sulcus
       fail(open_line,
            "subsection '" + open_name + "' is never closed with 'end' ("
              + (block ? "the stage block ends at line " : "file ends at line ")
-             + std::to_string(lines.back().number) + ")");
+             + std::to_string(last_line) + ")");
     }
     return set_here;
   }

@@ -72,34 +72,29 @@ namespace sulcus
         return cross_product_3d(s[1] - s[0], s[2] - s[0]).norm() / 2.;
     }
 
-    /** The centroid of the target's simplices, weighted by their size. */
+    /**
+     * The centroid of a surface and its second moments about it per unit
+     * size, each simplex's size lumped onto its corners.
+     */
     template <int dim>
-    Point<dim>
-    surface_centroid(const SurfaceDistance<dim> &target)
+    std::pair<Point<dim>, SymmetricTensor<2, dim>>
+    surface_moments(const SurfaceDistance<dim> &target)
     {
-      Point<dim> sum;
-      double     weight = 0.;
+      double                  size = 0.;
+      Tensor<1, dim>          first;
+      SymmetricTensor<2, dim> second;
       for (const auto &s : target.simplices())
       {
-        const double w = simplex_size<dim>(s);
-        Point<dim>   c;
+        const double w = simplex_size<dim>(s) / dim;
         for (const auto &p : s)
-          c += p / double(dim);
-        sum += w * c;
-        weight += w;
+        {
+          size += w;
+          first += w * p;
+          second += w * symmetrize(outer_product(p, p));
+        }
       }
-      return weight > 0. ? Point<dim>(sum / weight) : Point<dim>();
-    }
-
-    /** The size (length or area) of the target surface. */
-    template <int dim>
-    double
-    target_measure(const SurfaceDistance<dim> &target)
-    {
-      double sum = 0.;
-      for (const auto &s : target.simplices())
-        sum += simplex_size<dim>(s);
-      return sum;
+      const Point<dim> c(first / size);
+      return {c, second / size - symmetrize(outer_product(c, c))};
     }
 
     /**
@@ -139,21 +134,6 @@ namespace sulcus
 
   namespace
   {
-    /** Second moments of the target surface about its centroid. */
-    template <int dim>
-    SymmetricTensor<2, dim>
-    surface_moments(const SurfaceDistance<dim> &target, const Point<dim> &c)
-    {
-      SymmetricTensor<2, dim> m;
-      for (const auto &s : target.simplices())
-      {
-        const double w = simplex_size<dim>(s);
-        for (const auto &p : s)
-          m += (w / dim) * symmetrize(outer_product(p - c, p - c));
-      }
-      return m;
-    }
-
     /** The proper rotations that take the principal axes of @p a onto
      * those of @p b, each axis either way. */
     template <int dim>
@@ -265,9 +245,7 @@ namespace sulcus
 
     // Starts: the centroids matched, and (but for a half brain) each
     // alignment of the principal axes, the scale matched too if asked.
-    const Point<dim> y_mean = surface_centroid(target);
-    const auto       y_moments
-      = surface_moments(target, y_mean) / target_measure(target);
+    const auto [y_mean, y_moments] = surface_moments(target);
     std::vector<Placement<dim>> starts(1);
     if (!plane)
       for (const auto &R : axis_alignments(x_moments, y_moments))

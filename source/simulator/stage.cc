@@ -63,6 +63,16 @@ namespace sulcus
 
 
 
+  std::string
+  stage_directory(const std::string &output_directory,
+                  const unsigned int number)
+  {
+    return number <= 1 ? output_directory
+                       : output_directory + "/stage-" + std::to_string(number);
+  }
+
+
+
   template <int dim>
   Stage<dim>::Stage(const unsigned int       index,
                     const StageDescription  &description,
@@ -73,9 +83,7 @@ namespace sulcus
       , description(description)
       , parameters(parameters)
       , context(context)
-      , directory(index == 0 ? context.output_directory
-                             : context.output_directory + "/stage-"
-                                 + std::to_string(index + 1))
+      , directory(stage_directory(context.output_directory, index + 1))
       , scene_(Scene<dim>::create(prm))
       , model(std::make_unique<Model<dim>>(prm,
                                            parameters.profile,
@@ -135,20 +143,18 @@ namespace sulcus
   {
     if (description.start == StageDescription::Start::previous)
       return;
+    if (context.is_root())
+      fs::create_directories(directory);
+    MPI_Barrier(context.comm);
     if (description.start == StageDescription::Start::reset)
     {
       AssertThrow(previous != nullptr,
                   ExcMessage("a reset stage needs the previous stage"));
-      if (context.is_root())
-        fs::create_directories(directory);
       take_deformed_mesh(*previous);
       attach(false);
       make_system(false);
       return;
     }
-    if (context.is_root())
-      fs::create_directories(directory);
-    MPI_Barrier(context.comm);
     disc
       = std::make_unique<Discretisation<dim>>(context.comm, parameters.degree);
     {

@@ -113,13 +113,13 @@ namespace sulcus
 
   private:
     /**
-     * Read @p lines into the handler. In a stage block (@p block), an
-     * entry of the top level goes to subsection `Stage` and entries may
-     * replace earlier ones; elsewhere the stage blocks of the top level are
-     * collected instead of read.
+     * Read @p lines, which end at line @p last_line, into the handler. In
+     * a stage block (@p block), an entry of the top level goes to
+     * subsection `Stage` and entries may replace earlier ones; elsewhere
+     * the stage blocks of the top level are collected instead of read.
      */
     std::vector<std::pair<std::string, unsigned int>>
-    apply(const std::vector<Line> &lines, bool block);
+    apply(const std::vector<Line> &lines, unsigned int last_line, bool block);
 
     dealii::ParameterHandler           &prm;
     std::vector<StageBlock>             blocks;

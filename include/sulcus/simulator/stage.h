@@ -94,6 +94,17 @@ namespace sulcus
 
 
   /**
+   * The folder of the own output of stage @p number (counted from 1) of a
+   * run that writes to @p output_directory: that folder for stage 1,
+   * `stage-N` in it for a later one (a stage that continues the previous
+   * one writes into the previous one's instead).
+   */
+  std::string
+  stage_directory(const std::string &output_directory, unsigned int number);
+
+
+
+  /**
    * One stage of a run: its scene, discretisation, model, time integrator,
    * postprocessors and (if enabled) mesh adaptor, and the loop that takes
    * the state from the stage's start to its end time — the step of the
