@@ -121,6 +121,15 @@ namespace sulcus
 
 
   template <int dim>
+  const std::vector<Tensor<2, dim>> &
+  MaterialPoints<dim>::prestrains() const
+  {
+    return history;
+  }
+
+
+
+  template <int dim>
   void
   MaterialPoints<dim>::set_prestrain(std::vector<Tensor<2, dim>> values)
   {
@@ -199,6 +208,17 @@ namespace sulcus
         }
       }
     data->field.compress(VectorOperation::insert);
+  }
+
+
+
+  template <int dim>
+  HistoryTransfer<dim>::HistoryTransfer(const DoFHandler<dim> &dof_handler,
+                                        const Quadrature<dim> &quadrature,
+                                        const unsigned int     degree)
+      : data(std::make_unique<Data>(dof_handler, degree))
+  {
+    data->quadrature = quadrature;
   }
 
 

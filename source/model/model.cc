@@ -547,6 +547,45 @@ namespace sulcus
 
 
 
+  template <int dim>
+  std::vector<Tensor<2, dim>>
+  Model<dim>::elastic_distortions(const TrilinosWrappers::MPI::Vector &u,
+                                  const double                         t) const
+  {
+    // The growth of time t, not of the last set_time() (a failed step may
+    // have moved the model on).
+    GrowthLaw<dim> growth = growth_;
+    growth.set_time(t, profile_);
+    const unsigned int          nq = disc->quadrature.size();
+    std::vector<Tensor<2, dim>> A(disc->triangulation.n_active_cells() * nq,
+                                  Tensor<2, dim>(unit_symmetric_tensor<dim>()));
+    FEValues<dim>               fe_values(disc->mapping,
+                            disc->fe,
+                            disc->quadrature,
+                            update_gradients);
+    const FEValuesExtractors::Vector disp(0);
+    std::vector<Tensor<2, dim>>      grads(nq);
+    for (const auto &cell : disc->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        fe_values[disp].get_function_gradients(u, grads);
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          const unsigned int   k = points_.index(cell->active_cell_index(), q);
+          const Tensor<2, dim> G_inverse
+            = growth.growth_tensor(points_.geometry(k)).inverse();
+          A[k] = points_.has_prestrain()
+                   ? deformation_gradient(grads[q]) * points_.prestrain(k)
+                       * G_inverse
+                   : deformation_gradient(grads[q]) * G_inverse;
+        }
+      }
+    return A;
+  }
+
+
+
   template class Model<2>;
   template class Model<3>;
 } // namespace sulcus

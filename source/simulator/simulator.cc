@@ -192,6 +192,8 @@ namespace sulcus
         const char *how
           = stages[k].start == StageDescription::Start::scene
               ? ", from its scene, t = 0 to "
+            : stages[k].keep_stress
+              ? ", from the previous stage's deformed, stressed body, t = 0 to "
             : stages[k].start == StageDescription::Start::reset
               ? ", from the previous stage's deformed body, t = 0 to "
               : ", continuing the previous stage to t = ";

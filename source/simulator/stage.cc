@@ -150,9 +150,11 @@ namespace sulcus
     {
       AssertThrow(previous != nullptr,
                   ExcMessage("a reset stage needs the previous stage"));
-      take_deformed_mesh(*previous);
+      std::vector<Tensor<2, dim>> stress = take_deformed_mesh(*previous);
       attach(false);
       make_system(false);
+      if (description.keep_stress)
+        model->points().set_prestrain(std::move(stress));
       return;
     }
     disc
@@ -183,13 +185,16 @@ namespace sulcus
 
 
   template <int dim>
-  void
+  std::vector<Tensor<2, dim>>
   Stage<dim>::take_deformed_mesh(Stage &previous)
   {
     TimerOutput::Scope            scope(context.timer, "mesh");
     TrilinosWrappers::MPI::Vector u;
     previous.disc->reinit_ghosted(u);
-    u            = previous.integrator->solution();
+    u = previous.integrator->solution();
+    std::vector<Tensor<2, dim>> stress;
+    if (description.keep_stress)
+      stress = previous.model->elastic_distortions(u, previous.t);
     scene_       = std::move(previous.scene_);
     disc         = std::move(previous.disc);
     coarse_print = previous.coarse_print;
@@ -225,10 +230,14 @@ namespace sulcus
     quality.print(text, parameters.profile.thickness(0.));
     context.pcout << "stage " << index + 1 << ": the deformed body of stage "
                   << index << " at t = " << previous.t
-                  << " as a stress-free reference" << std::endl
+                  << (description.keep_stress
+                        ? " as a new reference that keeps its stress"
+                        : " as a stress-free reference")
+                  << std::endl
                   << text.str();
     if (context.is_root())
       std::ofstream(directory + "/mesh_quality.txt") << text.str();
+    return stress;
   }
 
 
@@ -562,12 +571,7 @@ namespace sulcus
   {
     TimerOutput::Scope scope(context.timer, "checkpoint");
     const double       started = context.wall_time();
-    // Staged runs that reset the reference keep a per-point pre-strain;
-    // no stage of a parameter file makes one yet.
-    AssertThrow(!model->points().has_prestrain(),
-                ExcMessage("a checkpoint of a pre-strained stage is not "
-                           "supported"));
-    const std::string final
+    const std::string  final
       = checkpoint_directory(context.output_directory, step);
     const std::string partial = final + ".partial";
     if (context.is_root())
@@ -576,9 +580,20 @@ namespace sulcus
       fs::create_directories(partial);
     }
     MPI_Barrier(context.comm);
-    save_mesh_with_fields(disc->triangulation,
-                          {{&disc->dof_handler, integrator->state_vectors()}},
-                          partial + "/mesh");
+    {
+      // The pre-strain of a stage that kept its stress goes with the mesh,
+      // as a DG field that gives back the point values (HistoryTransfer).
+      HistoryTransfer<dim>                 prestrain(disc->dof_handler,
+                                     disc->quadrature,
+                                     parameters.degree,
+                                     model->points());
+      std::vector<TransferredVectors<dim>> fields{
+        {&disc->dof_handler, integrator->state_vectors()}};
+      if (prestrain.active())
+        fields.push_back(
+          {&prestrain.field_dof_handler(), {&prestrain.field()}});
+      save_mesh_with_fields(disc->triangulation, fields, partial + "/mesh");
+    }
 
     CheckpointRecord record;
     record.set("stage.index", index);
@@ -632,7 +647,10 @@ namespace sulcus
     state.potential     = record.number("stage.potential");
     state.min_J         = record.number("stage.min_J");
     state.residual_norm = record.number("stage.residual_norm");
+    // The mesh is unchanged: the points keep their pre-strain.
+    std::vector<Tensor<2, dim>> prestrain = model->points().prestrains();
     model->reinit();
+    model->points().set_prestrain(std::move(prestrain));
     integrator->reinit();
     model->set_time(t, 0.);
     integrator->load_state(record);
@@ -667,6 +685,7 @@ namespace sulcus
 
     disc
       = std::make_unique<Discretisation<dim>>(context.comm, parameters.degree);
+    std::unique_ptr<HistoryTransfer<dim>> prestrain;
     {
       TimerOutput::Scope scope(context.timer, "mesh");
       scene_->create_coarse_mesh(disc->triangulation);
@@ -686,13 +705,25 @@ namespace sulcus
                          "the checkpoint was written on another coarse mesh "
                          "than this parameter file makes; resume with the "
                          "parameter file of the run that wrote it");
+      std::vector<TransferredVectors<dim>> fields{
+        {&disc->dof_handler, integrator->state_vectors()}};
+      if (description.keep_stress)
+      {
+        prestrain = std::make_unique<HistoryTransfer<dim>>(disc->dof_handler,
+                                                           disc->quadrature,
+                                                           parameters.degree);
+        fields.push_back(
+          {&prestrain->field_dof_handler(), {&prestrain->field()}});
+      }
       load_mesh_with_fields(disc->triangulation,
-                            {{&disc->dof_handler, integrator->state_vectors()}},
+                            fields,
                             directory + "/mesh",
-                            [this]()
+                            [this, &prestrain]()
                             {
                               disc->update_distance(*scene_);
                               disc->setup_dofs(*scene_);
+                              if (prestrain)
+                                prestrain->distribute_dofs();
                               attach(true);
                             });
     }
@@ -706,6 +737,8 @@ namespace sulcus
                          + " cells, the record says "
                          + std::to_string(record.count("mesh.cells")));
     make_system(true);
+    if (prestrain)
+      prestrain->finish(model->points());
     restore(record);
     context.add_to_clock(record.number("stage.wall_time"));
     context.pcout << "sulcus: resumed from " << directory << " at step "

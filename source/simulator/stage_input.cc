@@ -14,14 +14,19 @@ namespace sulcus
     prm.declare_entry(
       "Start",
       "scene",
-      Patterns::Selection("scene|continue|reset"),
+      Patterns::Selection("scene|continue|reset|reset with stress"),
       "How the stage begins. scene: a fresh, stress-free body made by the "
       "stage's own Scene (a later MRI: its Scene/Mesh/File), growing from "
       "t = 0 to its End time (step-wise growth). reset: the previous "
       "stage's deformed body, on its mesh, as a new stress-free reference "
       "with the stage's own model, from t = 0 (Q1 without adaptive "
       "refinement, where the moved cell corners are the deformed body; "
-      "it keeps the previous Scene and Mesh refinement). continue: the "
+      "it keeps the previous Scene and Mesh refinement). reset with "
+      "stress: the same new reference, but each material point keeps the "
+      "elastic distortion of the previous stage's end as a pre-strain, so "
+      "the body starts in the previous stage's stressed equilibrium and "
+      "grows on with the stage's own thickness and growth (the continuous "
+      "model on the deformed shape). continue: the "
       "previous stage's state carried on (mesh, displacement, growth, step "
       "control), the clock going on to the End time, which must be later "
       "than the previous one; such a stage sets nothing but its End time. "
@@ -58,9 +63,10 @@ namespace sulcus
     const std::string from  = prm.get("Start");
     const std::string place = prm.get("Registration");
     prm.leave_subsection();
-    start = from == "continue" ? Start::previous
-            : from == "reset"  ? Start::reset
-                               : Start::scene;
+    start       = from == "continue" ? Start::previous
+                  : from == "reset" || from == "reset with stress" ? Start::reset
+                                                                   : Start::scene;
+    keep_stress = from == "reset with stress";
     if (first && start != Start::scene)
       throw InputError("Stage/Start",
                        "the first stage has no previous stage to " + from

@@ -87,6 +87,10 @@ namespace sulcus
     const Tensor<2, dim> &
     prestrain(unsigned int k) const;
 
+    /** All pre-strains (empty without). */
+    const std::vector<Tensor<2, dim>> &
+    prestrains() const;
+
     /**
      * Set the pre-strain of every point (one per index(), identity where
      * a point starts stress free); an empty vector removes it.
@@ -115,7 +119,10 @@ namespace sulcus
    * element degree, one component per entry of A₀) on each owned cell;
    * the field is handed to the mesh's SolutionTransfer with the
    * displacement; after it, the field is evaluated at the new quadrature
-   * points. Does nothing if there is no history.
+   * points. Does nothing if there is no history. With the quadrature
+   * QGauss(p + 1) of the element degree p the projection interpolates the
+   * point values, so on an unchanged mesh the values come back exactly
+   * (up to round-off): what a checkpoint needs.
    */
   template <int dim>
   class HistoryTransfer
@@ -125,6 +132,15 @@ namespace sulcus
                     const Quadrature<dim>     &quadrature,
                     unsigned int               degree,
                     const MaterialPoints<dim> &points);
+
+    /**
+     * An empty field on the mesh of @p dof_handler, for a history read
+     * back from a checkpoint (the field is a vector the checkpoint's mesh
+     * file carries; distribute_dofs() once the mesh is read).
+     */
+    HistoryTransfer(const DoFHandler<dim> &dof_handler,
+                    const Quadrature<dim> &quadrature,
+                    unsigned int           degree);
     ~HistoryTransfer();
 
     /** Whether there is anything to carry. */

@@ -203,6 +203,15 @@ namespace sulcus
     double
     time() const;
 
+    /**
+     * The elastic distortion A = F A₀ G⁻¹ of every material point of the
+     * owned cells (indexed as MaterialPoints::index(); the identity
+     * elsewhere) in the state @p u (ghosted) with the growth of time
+     * @p t: what a stage that keeps the stress carries as its pre-strain.
+     */
+    std::vector<Tensor<2, dim>>
+    elastic_distortions(const TrilinosWrappers::MPI::Vector &u, double t) const;
+
   private:
     /** @p add (cell, its mass matrix, its DoFs) for every owned cell. */
     template <typename Add>

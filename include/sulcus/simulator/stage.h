@@ -57,7 +57,8 @@ namespace sulcus
        * The previous stage's deformed body as a new, stress-free reference
        * on the same mesh: its vertices moved by the displacement (exact for
        * Q1, without adaptivity), with the stage's own model and clock from
-       * t = 0 (`Start = reset`).
+       * t = 0 (`Start = reset`; `Start = reset with stress` keeps the
+       * stress, see keep_stress).
        */
       reset
     };
@@ -79,6 +80,15 @@ namespace sulcus
     Start        start        = Start::scene;
     Registration registration = Registration::none;
     double       end_time     = 1.;
+    /**
+     * A reset stage whose material points keep the elastic distortion
+     * they had at the end of the previous stage as a pre-strain A₀
+     * (`Start = reset with stress`): the continuous model on a new
+     * reference, with the stage's own thickness and growth from t = 0.
+     * Growth already done stays in the reference shape and in A₀
+     * (doc/theory.md, "Stages and pre-strain").
+     */
+    bool keep_stress = false;
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -200,9 +210,12 @@ namespace sulcus
 
     /**
      * Take over the mesh and scene of @p previous and move the mesh to
-     * its deformed configuration (Start = reset).
+     * its deformed configuration (Start = reset). Returns the elastic
+     * distortion of every material point of @p previous at its end if the
+     * stage keeps the stress (indexed as MaterialPoints::index(), which
+     * moving the vertices does not change), nothing otherwise.
      */
-    void
+    std::vector<Tensor<2, dim>>
     take_deformed_mesh(Stage &previous);
 
     /** Attach the model and the integrator to the new discretisation. */
