@@ -1,6 +1,8 @@
 #include <sulcus/base/input_error.h>
 
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 
 namespace sulcus
 {
@@ -106,5 +108,46 @@ namespace sulcus
   NumericalFailure::NumericalFailure(const std::string &message)
       : std::runtime_error(message)
   {
+  }
+
+
+  std::string
+  expand_variables(const std::string &text, const std::string &entry)
+  {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i)
+    {
+      if (text[i] != '$')
+      {
+        out += text[i];
+        continue;
+      }
+      std::size_t begin = i + 1, end;
+      if (begin < text.size() && text[begin] == '{')
+      {
+        end = text.find('}', begin);
+        if (end == std::string::npos)
+          throw InputError(entry, "unclosed ${ in '" + text + "'");
+        ++begin;
+        i = end;
+      }
+      else
+      {
+        end = begin;
+        while (end < text.size()
+               && (std::isalnum(static_cast<unsigned char>(text[end]))
+                   || text[end] == '_'))
+          ++end;
+        i = end - 1;
+      }
+      const std::string name  = text.substr(begin, end - begin);
+      const char       *value = std::getenv(name.c_str());
+      if (name.empty() || value == nullptr)
+        throw InputError(entry,
+                         "the environment variable '" + name + "' used in '"
+                           + text + "' is not set");
+      out += value;
+    }
+    return out;
   }
 } // namespace sulcus

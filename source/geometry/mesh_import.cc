@@ -46,7 +46,8 @@ namespace sulcus
     void
     normalise(std::vector<Point<3>>      &points,
               const MeshImportParameters &prm,
-              std::vector<std::string>   &report)
+              std::vector<std::string>   &report,
+              ImportedMesh               &result)
     {
       for (auto &p : points)
         p *= prm.unit_scale;
@@ -61,6 +62,9 @@ namespace sulcus
           p = Point<3>(p - centre);
         p /= length;
       }
+      result.file_scale = prm.unit_scale / length;
+      result.file_shift
+        = prm.centre ? Tensor<1, 3>(-centre / length) : Tensor<1, 3>();
       report.push_back("extent " + format(hi[0] - lo[0]) + " x "
                        + format(hi[1] - lo[1]) + " x " + format(hi[2] - lo[2])
                        + (prm.centre ? ", centred" : "") + ", length unit "
@@ -251,14 +255,14 @@ namespace sulcus
                        + " tetrahedra");
       if (orient_tetrahedra(tets, prm.file))
         report.push_back("all tetrahedra were negatively oriented: flipped");
-      normalise(tets.vertices, prm, report);
+      normalise(tets.vertices, prm, report, result);
       result.surface = boundary_triangles(tets);
     }
     else
     {
       ClosedSurface surface = checked_surface(prm);
       report.insert(report.end(), surface.report.begin(), surface.report.end());
-      normalise(surface.vertices, prm, report);
+      normalise(surface.vertices, prm, report, result);
 
       TetMesherSizes sizes;
       sizes.surface                   = prm.surface_cell_size;
@@ -397,6 +401,16 @@ namespace sulcus
                                   0);
     std::tie(mesh.has_symmetry, mesh.symmetry_axis, mesh.symmetry_position)
       = plane;
+    const auto frame
+      = Utilities::MPI::broadcast(comm,
+                                  std::array<double, 4>{{mesh.file_scale,
+                                                         mesh.file_shift[0],
+                                                         mesh.file_shift[1],
+                                                         mesh.file_shift[2]}},
+                                  0);
+    mesh.file_scale = frame[0];
+    for (unsigned int d = 0; d < 3; ++d)
+      mesh.file_shift[d] = frame[d + 1];
     if (root)
       return mesh;
 

@@ -13,46 +13,6 @@ namespace sulcus
   {
     using namespace mesh_import_tools;
 
-    /** @p text with $NAME and ${NAME} replaced by the environment's values. */
-    std::string
-    expand_variables(const std::string &text, const std::string &entry)
-    {
-      std::string out;
-      for (std::size_t i = 0; i < text.size(); ++i)
-      {
-        if (text[i] != '$')
-        {
-          out += text[i];
-          continue;
-        }
-        std::size_t begin = i + 1, end;
-        if (begin < text.size() && text[begin] == '{')
-        {
-          end = text.find('}', begin);
-          if (end == std::string::npos)
-            throw InputError(entry, "unclosed ${ in '" + text + "'");
-          ++begin;
-          i = end;
-        }
-        else
-        {
-          end = begin;
-          while (end < text.size()
-                 && (std::isalnum(static_cast<unsigned char>(text[end]))
-                     || text[end] == '_'))
-            ++end;
-          i = end - 1;
-        }
-        const std::string name  = text.substr(begin, end - begin);
-        const char       *value = std::getenv(name.c_str());
-        if (name.empty() || value == nullptr)
-          throw InputError(entry,
-                           "the environment variable '" + name + "' used in '"
-                             + text + "' is not set");
-        out += value;
-      }
-      return out;
-    }
   } // namespace
 
 

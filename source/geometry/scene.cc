@@ -75,6 +75,15 @@ namespace sulcus
 
 
   template <int dim>
+  std::function<Point<dim>(const Point<dim> &)>
+  Scene<dim>::from_input_file() const
+  {
+    return {};
+  }
+
+
+
+  template <int dim>
   bool
   Scene<dim>::has_closed_surface() const
   {

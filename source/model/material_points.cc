@@ -6,6 +6,7 @@
 
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/model/material_points.h>
+#include <sulcus/model/vertex_mask.h>
 
 namespace sulcus
 {
@@ -15,7 +16,8 @@ namespace sulcus
                               const Mapping<dim>         &mapping,
                               const Quadrature<dim>      &quadrature,
                               const SurfaceDistance<dim> &distance,
-                              const GrowthLaw<dim>       &growth)
+                              const GrowthLaw<dim>       &growth,
+                              const VertexMask<dim>      *labels)
   {
     n_q = quadrature.size();
     points.assign(dof_handler.get_triangulation().n_active_cells() * n_q,
@@ -38,7 +40,9 @@ namespace sulcus
           auto             &gp = points[index(cell->active_cell_index(), q)];
           gp.distance          = distance.distance(X, &gp.normal);
           gp.mask              = growth.mask(X);
-          gp.noise             = growth.noise(X);
+          if (labels != nullptr && labels->active())
+            gp.mask *= labels->value(X + gp.distance * gp.normal);
+          gp.noise = growth.noise(X);
         }
       }
   }

@@ -26,6 +26,8 @@ namespace sulcus
       , scene(&scene)
   {
     growth_.parse_parameters(prm);
+    // The mask files are checked now, before anything is built or grown.
+    vertex_mask.read(growth_, scene);
     manufactured_.parse_parameters(prm);
     const bool whole = scene.constrains_whole_boundary();
     if (manufactured_.enabled && !whole)
@@ -62,7 +64,8 @@ namespace sulcus
   void
   Model<dim>::initialize(const Discretisation<dim> &discretisation)
   {
-    disc   = &discretisation;
+    disc = &discretisation;
+    vertex_mask.place(*scene);
     access = std::make_unique<ModelAccess<dim>>(ModelAccess<dim>{
       discretisation, points_, profile_, growth_, manufactured_, *scene});
     std::vector<std::unique_ptr<Term<dim>>> enabled;
@@ -87,7 +90,8 @@ namespace sulcus
                      disc->mapping,
                      disc->quadrature,
                      disc->distance,
-                     growth_);
+                     growth_,
+                     &vertex_mask);
     }
     disc->reinit_ghosted(ghosted);
     disc->reinit_ghosted(ghosted_old);

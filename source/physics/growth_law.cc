@@ -51,6 +51,22 @@ namespace sulcus
                       "m(x,y[,z]) in [0,1] that scales the cortical growth "
                       "(0 = a region that does not grow). Values are clipped "
                       "to [0,1].");
+    prm.declare_entry("Growth mask data",
+                      "",
+                      Patterns::Anything(),
+                      "A file of values at the vertices of the imported "
+                      "brain's surface file (Scene/Mesh/File), e.g. a label "
+                      "of 0 (does not grow) and 1: a FreeSurfer curv file or "
+                      "GIfTI. Each material point takes the value at the "
+                      "input vertex nearest to its closest point on the outer "
+                      "surface (the cortical column it belongs to), clipped "
+                      "to [0,1], times Growth mask. Empty: none. $NAME and "
+                      "${NAME} are replaced by environment variables.");
+    prm.declare_entry("Growth mask field",
+                      "",
+                      Patterns::Anything(),
+                      "The field of Growth mask data to use (a GIfTI "
+                      "DataArray's Name); empty: the file's only field.");
     prm.declare_entry("Time quadrature intervals",
                       "20",
                       Patterns::Integer(1, 10000),
@@ -105,6 +121,11 @@ namespace sulcus
     alpha_white = prm.get_double("White matter growth rate");
     mask_function.initialize(prm.get("Growth mask"), "Growth/Growth mask");
     mask_is_one   = (prm.get("Growth mask") == "1");
+    mask_data     = prm.get("Growth mask data").empty()
+                      ? std::string()
+                      : expand_variables(prm.get("Growth mask data"),
+                                     "Growth/Growth mask data");
+    mask_field    = prm.get("Growth mask field");
     tau_intervals = prm.get_integer("Time quadrature intervals");
     prm.leave_subsection();
 

@@ -170,6 +170,15 @@ namespace sulcus
                    "a reset stage keeps the previous stage's mesh; to "
                    "change '"
                      + path + "', start it from its scene (Start = scene)");
+        stage.prm->enter_subsection("Growth");
+        const bool labels = !stage.prm->get("Growth mask data").empty();
+        stage.prm->leave_subsection();
+        if (labels)
+          refuse("Growth/Growth mask data",
+                 "a reset stage's reference is the deformed body, which the "
+                 "vertices of the surface file no longer describe; use an "
+                 "expression mask (Growth/Growth mask) or start the stage "
+                 "from its scene");
         if (stage.parameters.adaptivity.enabled)
           refuse("Adaptive refinement/Enable",
                  "a reset stage cannot refine adaptively (a refined cell "

@@ -67,6 +67,15 @@ namespace sulcus
   public:
     explicit NumericalFailure(const std::string &message);
   };
+
+
+  /**
+   * @p text with $NAME and ${NAME} replaced by the environment's values
+   * (file entries such as ${SULCUS_DATA_DIR}/...); an unset variable or
+   * an unclosed brace is an InputError naming @p entry.
+   */
+  std::string
+  expand_variables(const std::string &text, const std::string &entry);
 } // namespace sulcus
 
 #endif

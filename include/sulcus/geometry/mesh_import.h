@@ -71,6 +71,13 @@ namespace sulcus
     std::vector<Point<3>>                vertices;
     std::vector<CellData<3>>             cells;
     std::vector<std::array<Point<3>, 3>> surface;
+    /**
+     * Where a point x of the file is in the mesh: file_scale x +
+     * file_shift (the unit scale, centring and normalisation), for data
+     * given at the file's vertices.
+     */
+    double       file_scale = 1.;
+    Tensor<1, 3> file_shift;
     /** For a half brain: its symmetry plane x_axis = position. */
     unsigned int symmetry_axis     = 0;
     double       symmetry_position = 0.;

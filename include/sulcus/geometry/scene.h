@@ -11,6 +11,7 @@
 #include <sulcus/base/plugins.h>
 #include <sulcus/geometry/boundary_ids.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -117,6 +118,15 @@ namespace sulcus
     /** What an error in the mesh should name (a file, or "Scene"). */
     virtual std::string
     mesh_source() const;
+
+    /**
+     * Where a point of the scene's input file is in the stage's mesh (the
+     * import's normalisation, then the placement), for data given at the
+     * file's vertices; after create_coarse_mesh() and place(). Empty for a
+     * scene without an input file (the built-in ones).
+     */
+    virtual std::function<Point<dim>(const Point<dim> &)>
+    from_input_file() const;
 
     /**
      * Add the scene's displacement constraints (periodicity, a clamped

@@ -19,6 +19,8 @@ namespace sulcus
 
   template <int dim>
   class SurfaceDistance;
+  template <int dim>
+  class VertexMask;
 
   /**
    * What the model knows at each quadrature point of the owned cells,
@@ -48,14 +50,16 @@ namespace sulcus
     /**
      * Compute the geometry at the quadrature points of the owned cells
      * of @p dof_handler (the history, if any, must be set again or
-     * transferred).
+     * transferred). The mask is that of @p growth times, if given, that
+     * of @p labels at the point's closest point on the outer surface.
      */
     void
     reinit(const DoFHandler<dim>      &dof_handler,
            const Mapping<dim>         &mapping,
            const Quadrature<dim>      &quadrature,
            const SurfaceDistance<dim> &distance,
-           const GrowthLaw<dim>       &growth);
+           const GrowthLaw<dim>       &growth,
+           const VertexMask<dim>      *labels = nullptr);
 
     /** Evaluate the growth tensors for the time of @p growth. */
     void

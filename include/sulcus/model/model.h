@@ -10,6 +10,7 @@
 #include <sulcus/model/manufactured_solution.h>
 #include <sulcus/model/material_points.h>
 #include <sulcus/model/term.h>
+#include <sulcus/model/vertex_mask.h>
 #include <sulcus/physics/cortical_profile.h>
 #include <sulcus/physics/growth_law.h>
 
@@ -220,6 +221,7 @@ namespace sulcus
 
     CorticalProfile                         profile_;
     GrowthLaw<dim>                          growth_;
+    VertexMask<dim>                         vertex_mask;
     ManufacturedSolution<dim>               manufactured_;
     TimerOutput                            &timer;
     const Scene<dim>                       *scene;

@@ -9,6 +9,7 @@
 #include <sulcus/physics/cortical_profile.h>
 #include <sulcus/physics/growth_tensor.h>
 
+#include <string>
 #include <vector>
 
 namespace sulcus
@@ -86,6 +87,21 @@ namespace sulcus
     double
     noise(const Point<dim> &X) const;
 
+    /**
+     * The file of per-vertex mask values (Growth mask data; empty if none)
+     * and its field (empty: its only one); VertexMask reads them.
+     */
+    const std::string &
+    mask_data_file() const
+    {
+      return mask_data;
+    }
+    const std::string &
+    mask_data_field() const
+    {
+      return mask_field;
+    }
+
     /** h at the time given to set_time(). */
     double
     current_thickness() const;
@@ -103,7 +119,9 @@ namespace sulcus
     double          alpha_gray  = 1.9;
     double          alpha_white = 0.;
     Expression<dim> mask_function;
-    bool            mask_is_one   = true;
+    bool            mask_is_one = true;
+    std::string     mask_data;
+    std::string     mask_field;
     unsigned int    tau_intervals = 20;
 
     double                      amplitude = 0.;

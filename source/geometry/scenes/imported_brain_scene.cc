@@ -73,6 +73,9 @@ namespace sulcus
     {
       const ImportedMesh mesh = import_mesh(import, tria.get_communicator());
       report                  = mesh.report;
+      file_to_mesh            = Placement<dim>();
+      file_to_mesh.scale      = mesh.file_scale;
+      file_to_mesh.shift      = mesh.file_shift;
       if (mesh.has_symmetry)
         plane = SymmetryPlane{mesh.symmetry_axis, mesh.symmetry_position};
       tria.create_triangulation(mesh.vertices, mesh.cells, SubCellData());
@@ -139,6 +142,11 @@ namespace sulcus
       // Every rank holds the whole coarse mesh: each moves all of it.
       GridTools::transform([&](const Point<dim> &x) { return placement(x); },
                            tria);
+      file_to_mesh.shift
+        = placement.scale * (placement.rotation * file_to_mesh.shift)
+          + placement.shift;
+      file_to_mesh.rotation = placement.rotation * file_to_mesh.rotation;
+      file_to_mesh.scale *= placement.scale;
       measure_box(tria);
       std::vector<std::array<Point<3>, 3>> moved
         = snapper->surface().simplices();
@@ -302,6 +310,15 @@ namespace sulcus
   ImportedBrainScene<dim>::mesh_source() const
   {
     return import.file;
+  }
+
+
+
+  template <int dim>
+  std::function<Point<dim>(const Point<dim> &)>
+  ImportedBrainScene<dim>::from_input_file() const
+  {
+    return [frame = file_to_mesh](const Point<dim> &x) { return frame(x); };
   }
 
 

@@ -3,6 +3,7 @@
 
 #include <sulcus/geometry/mesh_import.h>
 #include <sulcus/geometry/point_supports.h>
+#include <sulcus/geometry/registration.h>
 #include <sulcus/geometry/scene.h>
 
 #include <memory>
@@ -68,6 +69,9 @@ namespace sulcus
     std::string
     mesh_source() const override;
 
+    std::function<Point<dim>(const Point<dim> &)>
+    from_input_file() const override;
+
     void
     add_displacement_constraints(
       const DoFHandler<dim>     &dof_handler,
@@ -90,7 +94,9 @@ namespace sulcus
     Point<dim>                   centre;
     Tensor<1, dim>               half_extent;
     std::shared_ptr<SurfaceSnap> snapper;
-    PointSupports<dim>           supports;
+    /** From the input file's coordinates to the mesh's. */
+    Placement<dim>     file_to_mesh;
+    PointSupports<dim> supports;
   };
 } // namespace sulcus
 
