@@ -325,6 +325,18 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  ContactSurface<dim>::set_lengths(const unsigned int v,
+                                   const double       spacing,
+                                   const double       measure)
+  {
+    spacing_of[v] = spacing;
+    measure_of[v] = measure;
+  }
+
+
+
+  template <int dim>
   std::vector<types::global_dof_index>
   ContactSurface<dim>::condensed_dofs(
     const std::vector<types::global_dof_index> &dofs) const

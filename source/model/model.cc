@@ -480,6 +480,18 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  Model<dim>::keep_law_of(const Model<dim> &previous)
+  {
+    for (const auto &term : term_list)
+      for (const auto &old : previous.term_list)
+        if (old->name() == term->name())
+          term->keep_law_of(*old);
+  }
+
+
+
+  template <int dim>
   const std::vector<std::unique_ptr<Term<dim>>> &
   Model<dim>::terms() const
   {

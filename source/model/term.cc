@@ -189,6 +189,14 @@ namespace sulcus
 
 
 
+  template <int dim>
+  void
+  Term<dim>::keep_law_of(const Term<dim> &)
+  {
+  }
+
+
+
   template class Term<2>;
   template class Term<3>;
 } // namespace sulcus

@@ -118,6 +118,13 @@ namespace sulcus
     tributary_measure(unsigned int v) const;
 
     /**
+     * Give vertex @p v another spacing and tributary measure (those of an
+     * earlier reference, see ContactTerm::keep_law_of()), until reinit().
+     */
+    void
+    set_lengths(unsigned int v, double spacing, double measure);
+
+    /**
      * Condense a local contribution on @p dofs through the replicated
      * constraints of the surface DoFs: a hanging DoF passes its share to
      * its parents, a DoF held by a homogeneous constraint drops out. On

@@ -213,6 +213,13 @@ namespace sulcus
     std::vector<Tensor<2, dim>>
     elastic_distortions(const TrilinosWrappers::MPI::Vector &u, double t) const;
 
+    /**
+     * Each term keeps the law of its namesake in @p previous (a stage that
+     * keeps the stress; see Term::keep_law_of()). After reinit().
+     */
+    void
+    keep_law_of(const Model<dim> &previous);
+
   private:
     /** @p add (cell, its mass matrix, its DoFs) for every owned cell. */
     template <typename Add>

@@ -123,6 +123,102 @@ namespace sulcus
 
 
 
+  namespace
+  {
+    template <int dim>
+    std::array<double, dim>
+    key_of(const Point<dim> &X)
+    {
+      std::array<double, dim> key;
+      for (unsigned int d = 0; d < dim; ++d)
+        key[d] = X[d];
+      return key;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  ContactTerm<dim>::keep_law_of(const Term<dim> &previous)
+  {
+    const auto *old = dynamic_cast<const ContactTerm<dim> *>(&previous);
+    if (old == nullptr || !on)
+      return;
+    // The same mesh, moved: the same DoFs (the numbering does not depend
+    // on the vertex positions), so a vertex is found by its first DoF.
+    std::map<types::global_dof_index, unsigned int> old_vertex;
+    for (unsigned int w = 0; w < old->surface.n_vertices(); ++w)
+      old_vertex[old->surface.dof(w, 0)] = w;
+    carried_law.clear();
+    for (unsigned int v = 0; v < surface.n_vertices(); ++v)
+    {
+      const auto w = old_vertex.find(surface.dof(v, 0));
+      if (w != old_vertex.end())
+        carried_law[key_of(surface.reference(v))]
+          = {old->surface.spacing(w->second),
+             old->surface.tributary_measure(w->second)};
+    }
+    apply_carried_law();
+  }
+
+
+
+  template <int dim>
+  void
+  ContactTerm<dim>::apply_carried_law()
+  {
+    if (carried_law.empty())
+      return;
+    for (unsigned int v = 0; v < surface.n_vertices(); ++v)
+    {
+      const auto law = carried_law.find(key_of(surface.reference(v)));
+      if (law != carried_law.end())
+        surface.set_lengths(v, law->second.first, law->second.second);
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  ContactTerm<dim>::save_state(CheckpointRecord  &record,
+                               const std::string &prefix) const
+  {
+    if (carried_law.empty())
+      return;
+    std::vector<double> numbers;
+    for (const auto &[key, law] : carried_law)
+    {
+      numbers.insert(numbers.end(), key.begin(), key.end());
+      numbers.push_back(law.first);
+      numbers.push_back(law.second);
+    }
+    record.set(prefix + "carried_law", numbers);
+  }
+
+
+
+  template <int dim>
+  void
+  ContactTerm<dim>::load_state(const CheckpointRecord &record,
+                               const std::string      &prefix)
+  {
+    if (!record.has(prefix + "carried_law"))
+      return;
+    const std::vector<double> numbers = record.numbers(prefix + "carried_law");
+    carried_law.clear();
+    for (std::size_t i = 0; i + dim + 2 <= numbers.size(); i += dim + 2)
+    {
+      VertexKey key;
+      std::copy(numbers.begin() + i, numbers.begin() + i + dim, key.begin());
+      carried_law[key] = {numbers[i + dim], numbers[i + dim + 1]};
+    }
+    apply_carried_law();
+  }
+
+
+
   template <int dim>
   void
   ContactTerm<dim>::reinit()
@@ -138,6 +234,7 @@ namespace sulcus
     edge_pairs = 0;
     penetration.assign(slaves.size(), 0.);
     listed_at.clear();
+    apply_carried_law();
     pattern.clear();
     changed = true;
 

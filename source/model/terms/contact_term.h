@@ -5,7 +5,9 @@
 #include <sulcus/model/contact_surface.h>
 #include <sulcus/model/term.h>
 
+#include <array>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -122,7 +124,25 @@ namespace sulcus
       return {"penetration"};
     }
 
+    void
+    keep_law_of(const Term<dim> &previous) override;
+
+    void
+    save_state(CheckpointRecord  &record,
+               const std::string &prefix) const override;
+
+    void
+    load_state(const CheckpointRecord &record,
+               const std::string      &prefix) override;
+
   private:
+    /** A surface vertex by its reference position (exact coordinates). */
+    using VertexKey = std::array<double, dim>;
+
+    /** Give the surface the lengths of carried_law (after every reinit()). */
+    void
+    apply_carried_law();
+
     /**
      * Where the penalty starts, over a: the skin and half the onset width
      * beyond it.
@@ -314,6 +334,12 @@ namespace sulcus
      */
     std::vector<double> penetration;
     double              last_energy = 0.;
+    /**
+     * The spacing and tributary measure each surface vertex had in the
+     * previous stage's reference, by its reference position in this one
+     * (a stage that keeps the stress; empty otherwise).
+     */
+    std::map<VertexKey, std::pair<double, double>> carried_law;
   };
 } // namespace sulcus
 
