@@ -24,7 +24,10 @@
 #               statistics.csv equals the straight one (all but
 #               wall_time_s): identical, or equal to 1e-9 relative (an
 #               adapted mesh read back numbers its cells in another order:
-#               sums in another order), then holds the resumed run's
+#               sums in another order; a pre-strain read back differs by
+#               round-off), with 1e-15 absolute for the values that are
+#               round-off themselves (the support reaction of a free body,
+#               about 1e-7), then holds the resumed run's
 #               output as usual. The case must write a checkpoint at step
 #               K in both runs (Checkpoint/Steps between checkpoints), since
 #               a checkpoint rebuilds the contact lists and the system.
@@ -149,7 +152,7 @@ dir=$(dirname "$prm")/
             x = a[i] + 0; y = b[i] + 0
             s = (x < 0 ? -x : x) > (y < 0 ? -y : y) ? x : y
             d = x - y
-            if ((d < 0 ? -d : d) > 1e-9 * (s < 0 ? -s : s)) exit 1 } }'
+            if ((d < 0 ? -d : d) > 1e-9 * (s < 0 ? -s : s) + 1e-15) exit 1 } }'
     then
       echo "resumed after step $restart: statistics equal to the straight" \
         "run to 1e-9 relative ($(($(wc -l < resumed.csv) - 1)) rows)"

@@ -592,8 +592,8 @@ namespace sulcus
           const Tensor<2, dim> G_inverse
             = growth.growth_tensor(points_.geometry(k)).inverse();
           A[k] = points_.has_prestrain()
-                   ? deformation_gradient(grads[q]) * points_.prestrain(k)
-                       * G_inverse
+                   ? deformation_gradient(grads[q]) * G_inverse
+                       * points_.prestrain(k)
                    : deformation_gradient(grads[q]) * G_inverse;
         }
       }

@@ -154,10 +154,10 @@ namespace sulcus
       attach(false);
       make_system(false);
       if (description.keep_stress)
-      {
         model->points().set_prestrain(std::move(stress));
-        model->keep_law_of(*previous->model);
-      }
+      // The contact skin keeps its size: measured on the grown surface it
+      // would push closed sulci open (doc/theory.md).
+      model->keep_law_of(*previous->model);
       return;
     }
     disc

@@ -11,8 +11,10 @@ namespace sulcus
    * The neo-Hookean growth law at material point @p k for the deformation
    * gradient @p F and the growth @p G, with μ(d) and K = (K/μ) μ of
    * @p profile for the thickness @p h, and the point's pre-strain if any
-   * (A = F A₀ G⁻¹, energy det G / det A₀ · W(A)). What the elastic term
-   * assembles and what the output and indicators evaluate, in one place.
+   * (A = F G⁻¹ A₀, energy det G / det A₀ · W(A): G grows the reference
+   * along its own surface, then A₀ is undone; doc/theory.md). What the
+   * elastic term assembles and what the output and indicators evaluate,
+   * in one place.
    */
   template <int dim>
   inline bool
@@ -31,7 +33,7 @@ namespace sulcus
         F, G, mu, profile.bulk_ratio * mu, need_tangent, out);
     const Tensor<2, dim> &A0 = points.prestrain(k);
     return NeoHookeanGrowth<dim>::evaluate(F,
-                                           A0 * G.inverse(),
+                                           G.inverse() * A0,
                                            G.determinant() / determinant(A0),
                                            mu,
                                            profile.bulk_ratio * mu,

@@ -35,7 +35,7 @@ namespace sulcus
    * - the history: a pre-strain A₀ per point, the elastic distortion a
    *   stage starts with when it carries the residual stress of a previous
    *   one (doc/theory.md, "Stages"). The elastic part of the deformation is
-   *   then A = F A₀ G⁻¹ and the energy per reference volume
+   *   then A = F G⁻¹ A₀ and the energy per reference volume
    *   det G / det A₀ · W(A). A stage that starts stress free has no
    *   history (and pays no memory for it). Under refinement the history is
    *   carried over as a field: projected on each cell onto discontinuous

@@ -205,7 +205,7 @@ namespace sulcus
     time() const;
 
     /**
-     * The elastic distortion A = F A₀ G⁻¹ of every material point of the
+     * The elastic distortion A = F G⁻¹ A₀ of every material point of the
      * owned cells (indexed as MaterialPoints::index(); the identity
      * elsewhere) in the state @p u (ghosted) with the growth of time
      * @p t: what a stage that keeps the stress carries as its pre-strain.

@@ -256,12 +256,14 @@ namespace sulcus
     load_state(const CheckpointRecord &record, const std::string &prefix);
 
     /**
-     * The stage keeps the stress of the previous one (`Start = reset with
-     * stress`): @p previous is this term of the previous stage, on the same
-     * mesh before it was moved to its deformed shape. A term whose law is
-     * scaled by lengths of the reference (contact: its skin and penalty)
-     * keeps those of the previous reference, so that the carried state is
-     * the previous equilibrium. Called after reinit(); nothing by default.
+     * The stage takes the previous one's deformed body as its reference
+     * (`Start = reset`, `reset with stress`): @p previous is this term of
+     * the previous stage, on the same mesh before it was moved. A term
+     * whose law is scaled by lengths of the reference (contact: its skin
+     * and penalty) keeps those of the previous reference, so that the
+     * surfaces in contact stay as they were (and a stage that keeps the
+     * stress starts in the previous equilibrium). Called after reinit();
+     * nothing by default.
      */
     virtual void
     keep_law_of(const Term<dim> &previous);
