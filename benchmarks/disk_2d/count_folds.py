@@ -9,6 +9,7 @@ of a single cell are not counted.
     count_folds.py surface-final.vtu [DEPTH]
 """
 import math
+import os
 import re
 import sys
 
@@ -54,7 +55,15 @@ def count_sulci(radii, depth):
     return count
 
 
+def outline_sulci(path, depth=0.02):
+    """The sulci of the outline in surface file PATH ("" if there is none),
+    counted on the distance to the centre."""
+    if not os.path.exists(path):
+        return ""
+    return count_sulci([math.hypot(x, y) for x, y in read_polyline(path)],
+                       depth)
+
+
 if __name__ == "__main__":
-    depth = float(sys.argv[2]) if len(sys.argv) > 2 else 0.02
-    pts = read_polyline(sys.argv[1])
-    print(count_sulci([math.hypot(x, y) for x, y in pts], depth))
+    print(outline_sulci(sys.argv[1],
+                        float(sys.argv[2]) if len(sys.argv) > 2 else 0.02))

@@ -8,19 +8,11 @@ surface files; depth 0.02, about one cortical thickness).
     summarise.py RUNS_DIR > results.csv
 """
 import csv
-import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from count_folds import count_sulci, read_polyline  # noqa: E402
-
-
-def folds(path):
-    if not os.path.exists(path):
-        return ""
-    points = read_polyline(path)
-    return count_sulci([math.hypot(x, y) for x, y in points], 0.02)
+from count_folds import outline_sulci  # noqa: E402
 
 
 def first_t(rows, test):
@@ -47,10 +39,10 @@ def summary(directory):
         "onset_t": first_t(rows, lambda r: gi(r) > 1.01),
         "first_contact_t": first_t(rows, lambda r: int(r["self_intersections"]) > 0),
         "gi_0.4": "%.4f" % gi(at_04),
-        "sulci_0.4": folds(os.path.join(out, "surface-00004.vtu")),
+        "sulci_0.4": outline_sulci(os.path.join(out, "surface-00004.vtu")),
         "t_end": last["t"],
         "gi_end": "%.4f" % gi(last),
-        "sulci_end": folds(os.path.join(out, "surface-final.vtu")),
+        "sulci_end": outline_sulci(os.path.join(out, "surface-final.vtu")),
     }
 
 

@@ -9,20 +9,12 @@ count_folds.py, depth 0.02).
     summarise.py RUNS_DIR SPLIT > results.csv
 """
 import csv
-import math
 import os
 import sys
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(top, "disk_2d"))
-from count_folds import count_sulci, read_polyline  # noqa: E402
-
-
-def folds(path):
-    if not os.path.exists(path):
-        return ""
-    points = read_polyline(path)
-    return count_sulci([math.hypot(x, y) for x, y in points], 0.02)
+from count_folds import outline_sulci  # noqa: E402
 
 
 def summary(directory, split):
@@ -52,7 +44,7 @@ def summary(directory, split):
         "energy_end": "%.6g" % float(last["elastic_energy"]),
         "max_rel_penetration": "%.4f" % max(float(r["max_relative_penetration"] or 0) for r in rows),
         "crossing_end": last["self_intersections"],
-        "sulci_end": folds(final),
+        "sulci_end": outline_sulci(final),
     }
 
 
