@@ -137,5 +137,12 @@ add_executable(sulcus-fuzz benchmarks/fuzz/fuzz_readers.cc)
 target_link_libraries(sulcus-fuzz sulcus_lib)
 deal_ii_setup_target(sulcus-fuzz)
 
+# The internal force by FEValues, precomputed cells and MatrixFree
+# (benchmarks/residual_speed); built only when asked for.
+add_executable(sulcus-residual-speed EXCLUDE_FROM_ALL
+  benchmarks/residual_speed/residual_speed.cc)
+target_link_libraries(sulcus-residual-speed sulcus_lib)
+deal_ii_setup_target(sulcus-residual-speed)
+
 enable_testing()
 add_subdirectory(tests)

@@ -95,8 +95,30 @@ namespace sulcus
     }
     disc->reinit_ghosted(ghosted);
     disc->reinit_ghosted(ghosted_old);
+    // Built again by the first matrix-free pass on the new mesh.
+    force.clear();
     for (auto &term : term_list)
       term->reinit();
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::use_matrix_free(const bool enable)
+  {
+    matrix_free = enable;
+    if (!enable)
+      force.clear();
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  Model<dim>::matrix_free_memory_per_cell() const
+  {
+    return force.memory_per_cell();
   }
 
 
@@ -185,33 +207,66 @@ namespace sulcus
     };
 
     Assembly result;
-    result.min_J = std::numeric_limits<double>::max();
-    for (const auto &cell : disc->dof_handler.active_cell_iterators())
+    result.min_J        = std::numeric_limits<double>::max();
+    bool point_stresses = matrix_free && tangent == nullptr
+                          && unconstrained == nullptr
+                          && !u.has_ghost_elements();
+    for (const auto &term : term_list)
+      point_stresses &= term->cell_part() != Term<dim>::CellPart::cells;
+    if (point_stresses)
     {
-      if (!cell->is_locally_owned() || !result.valid)
-        continue;
-      fe_values.reinit(cell);
-      fe_values[disp].get_function_gradients(ghosted, grads);
-      if (need.values)
-        fe_values[disp].get_function_values(ghosted, state.u);
-      if (need.old_values)
-        fe_values[disp].get_function_values(ghosted_old, state.u_old);
-      for (unsigned int q = 0; q < nq; ++q)
+      // Matrix-free: the point-stress terms at every point of the cells.
+      if (!force.ready())
+        force.reinit(*disc, points_);
+      std::vector<unsigned int> stresses;
+      for (unsigned int t = 0; t < term_list.size(); ++t)
+        if (term_list[t]->cell_part() == Term<dim>::CellPart::point_stress)
+          stresses.push_back(t);
+      const auto law = [&](const unsigned int    first,
+                           const unsigned int    n,
+                           const Tensor<2, dim> *F,
+                           const double         *JxW,
+                           Tensor<2, dim>       *P)
       {
-        state.F[q]   = deformation_gradient(grads[q]);
-        result.min_J = std::min(result.min_J, determinant(state.F[q]));
-      }
-      state.cell        = cell;
-      state.first_point = points_.index(cell->active_cell_index(), 0);
-      local.matrix      = 0.;
-      local.residual    = 0.;
-      for (unsigned int k = 0; k < term_list.size() && result.valid; ++k)
-        result.valid = term_list[k]->assemble_cell(state, local, energies[k]);
-      if (!result.valid)
-        break;
-      cell->get_dof_indices(dofs);
-      add(dofs, local.matrix, local.residual);
+        for (unsigned int q = 0; q < n; ++q)
+          P[q] = 0.;
+        for (const unsigned int t : stresses)
+          if (!term_list[t]->point_stress(first, n, F, JxW, P, energies[t]))
+            return false;
+        return true;
+      };
+      const auto sums = force.apply(u, residual, law);
+      result.valid    = sums.valid;
+      result.min_J    = sums.min_J;
     }
+    else
+      for (const auto &cell : disc->dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        fe_values.reinit(cell);
+        fe_values[disp].get_function_gradients(ghosted, grads);
+        if (need.values)
+          fe_values[disp].get_function_values(ghosted, state.u);
+        if (need.old_values)
+          fe_values[disp].get_function_values(ghosted_old, state.u_old);
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          state.F[q]   = deformation_gradient(grads[q]);
+          result.min_J = std::min(result.min_J, determinant(state.F[q]));
+        }
+        state.cell        = cell;
+        state.first_point = points_.index(cell->active_cell_index(), 0);
+        if (local.with_matrix)
+          local.matrix = 0.;
+        local.residual = 0.;
+        for (unsigned int k = 0; k < term_list.size() && result.valid; ++k)
+          result.valid = term_list[k]->assemble_cell(state, local, energies[k]);
+        if (!result.valid)
+          break;
+        cell->get_dof_indices(dofs);
+        add(dofs, local.matrix, local.residual);
+      }
     {
       // Timed apart (inside the assembly's own section) so that the share
       // of the contact search and pairs in a step can be read off.

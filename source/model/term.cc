@@ -62,6 +62,29 @@ namespace sulcus
 
 
   template <int dim>
+  typename Term<dim>::CellPart
+  Term<dim>::cell_part() const
+  {
+    return CellPart::cells;
+  }
+
+
+
+  template <int dim>
+  bool
+  Term<dim>::point_stress(unsigned int,
+                          unsigned int,
+                          const Tensor<2, dim> *,
+                          const double *,
+                          Tensor<2, dim> *,
+                          double &)
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
   bool
   Term<dim>::assemble_cell(const CellState<dim> &, LocalSystem &, double &)
   {

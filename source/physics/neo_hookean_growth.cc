@@ -51,15 +51,16 @@ namespace sulcus
     const double       J  = determinant(A);
     if (!(J > 0.) || !std::isfinite(J))
       return false;
-    const Tensor<2, 3> Ai = invert(A); // A⁻¹, so A⁻ᵀ_ij = Ai[j][i]
-    const double       I1 = scalar_product(A, A);
-    const double       a  = mu * std::pow(J, -2. / 3.);
-    const double       b  = kappa * J * (J - 1.);
+    const Tensor<2, 3> Ai   = invert(A); // A⁻¹, so A⁻ᵀ_ij = Ai[j][i]
+    const double       I1   = scalar_product(A, A);
+    const double       Jm23 = std::pow(J, -2. / 3.);
+    const double       a    = mu * Jm23;
+    const double       b    = kappa * J * (J - 1.);
 
-    out.J_A    = J;
-    out.energy = detG
-                 * (0.5 * mu * (std::pow(J, -2. / 3.) * I1 - 3.)
-                    + 0.5 * kappa * (J - 1.) * (J - 1.));
+    out.J_A = J;
+    out.energy
+      = detG
+        * (0.5 * mu * (Jm23 * I1 - 3.) + 0.5 * kappa * (J - 1.) * (J - 1.));
 
     // ∂W/∂A = μ J^(-2/3) (A - I1/3 A⁻ᵀ) + K J (J - 1) A⁻ᵀ
     Tensor<2, 3> dW;

@@ -44,9 +44,11 @@ namespace sulcus
   ExplicitIntegrator<dim>::initialize(const IntegratorAccess<dim> &a)
   {
     access.emplace(a);
-    dynamics      = std::make_unique<DampedDynamics<dim>>(a.discretisation,
+    dynamics = std::make_unique<DampedDynamics<dim>>(a.discretisation,
                                                      a.model,
                                                      a.timer);
+    // Thousands of residuals per mesh: worth a matrix-free force.
+    a.model.use_matrix_free(prm_.matrix_free_force);
     has_couplings = a.model.has_term("self-contact");
     for (auto *vector : {&u, &v, &u_start, &v_start})
       a.discretisation.reinit_owned(*vector);

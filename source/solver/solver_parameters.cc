@@ -217,6 +217,14 @@ namespace sulcus
                       "slivers of an imported mesh do not set the step for "
                       "all; 0 is off. The added mass is reported; it slows "
                       "only the motion of those cells.");
+    prm.declare_entry("Matrix-free force",
+                      "true",
+                      Patterns::Bool(),
+                      "Evaluate the internal force with deal.II MatrixFree "
+                      "(sum factorisation, data stored once per mesh) "
+                      "instead of FEValues at every step: the same force "
+                      "up to round-off, about twice as fast on trilinear "
+                      "hexahedra.");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -236,6 +244,7 @@ namespace sulcus
     lanczos_iterations = prm.get_integer("Lanczos iterations");
     max_cutbacks       = prm.get_integer("Max cutbacks");
     mass_scaling_size  = prm.get_double("Mass scaling size");
+    matrix_free_force  = prm.get_bool("Matrix-free force");
     prm.leave_subsection();
     prm.leave_subsection();
     const std::string at = "Time integration/Explicit/";

@@ -19,7 +19,10 @@
 //  7. the stable step of the explicit dynamics: the Lanczos estimate of
 //     ω²_max against the tangent's largest eigenvalue (many iterations on
 //     the assembled matrix), and leapfrog steps at the estimated stable
-//     step stay bounded while twice that step blows up.
+//     step stay bounded while twice that step blows up;
+//  8. the matrix-free residual (MatrixFreeForce, the explicit runs' force)
+//     equals the FEValues one up to round-off, on meshes with hanging
+//     nodes, with and without a pre-strain, in 2D and 3D, Q1 and Q2.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -228,12 +231,12 @@ end
   template <int dim>
   struct Setup
   {
-    explicit Setup(const std::string &text)
+    explicit Setup(const std::string &text, const unsigned int degree = 1)
         : timer(MPI_COMM_WORLD,
                 screen,
                 TimerOutput::never,
                 TimerOutput::wall_times)
-        , disc(MPI_COMM_WORLD, 1)
+        , disc(MPI_COMM_WORLD, degree)
     {
       read(prm, text);
       parameters.parse_parameters(prm);
@@ -730,6 +733,79 @@ end
               << std::endl;
     }
   }
+
+  /**
+   * The residual, energy and min J of a residual-only pass at a random
+   * state, matrix-free and through FEValues.
+   */
+  template <int dim>
+  void
+  check_matrix_free(const unsigned int degree)
+  {
+    std::ostringstream text;
+    text << "set Dimension = " << dim << R"(
+subsection Scene
+  subsection Ellipsoid
+    set Semi-axes = )"
+         << (dim == 2 ? "1, 0.8" : "1, 0.8, 0.6") << R"(
+  end
+end
+subsection Mesh refinement
+  set Global refinements  = )"
+         << (dim == 2 ? 3 : 1) << R"(
+  set Cortex refinements  = 1
+  set Cortex refinement depth = 1
+end
+subsection Cortex
+  set Thickness = 0.2
+end
+subsection Growth
+  set Schedule                = rate
+  set Gray matter growth rate = 1.9
+end
+)";
+    Setup<dim>  s(text.str(), degree);
+    Model<dim> &model = *s.model;
+    model.set_time(0.3, 0.);
+    unsigned int hanging = 0;
+    for (const auto &line : s.disc.constraints.get_lines())
+      hanging += line.entries.size() > 1 ? 1 : 0;
+    TrilinosWrappers::MPI::Vector u = random_vector(s.disc, 5e-3), fe_r, mf_r;
+    s.disc.constraints.distribute(u);
+    s.disc.reinit_owned(fe_r);
+    s.disc.reinit_owned(mf_r);
+    const std::string name
+      = std::to_string(dim) + "D Q" + std::to_string(degree);
+    const auto compare = [&](const std::string &what)
+    {
+      model.use_matrix_free(false);
+      const Assembly a = model.assemble(u, fe_r, nullptr);
+      model.use_matrix_free(true);
+      const Assembly b = model.assemble(u, mf_r, nullptr);
+      mf_r -= fe_r;
+      const double r_error = mf_r.linfty_norm() / fe_r.linfty_norm();
+      deallog << name << ", " << what << ": matrix-free against FEValues, "
+              << "residual (max norm) within 1e-12: "
+              << (r_error < 1e-12 ? "yes" : "NO") << ", energy within 1e-13: "
+              << (std::abs(b.energy - a.energy) < 1e-13 * a.energy ? "yes"
+                                                                   : "NO")
+              << ", min J within 1e-14: "
+              << (std::abs(b.min_J - a.min_J) < 1e-14 ? "yes" : "NO")
+              << ", both admissible: " << (a.valid && b.valid ? "yes" : "NO")
+              << std::endl;
+    };
+    deallog << name << ": " << s.disc.triangulation.n_global_active_cells()
+            << " cells, hanging-node constraints: "
+            << (hanging > 0 ? "yes" : "NO") << std::endl;
+    compare("no pre-strain");
+    std::vector<Tensor<2, dim>> A0(model.points().growth_tensors().size());
+    for (auto &A : A0)
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          A[i][j] = (i == j ? 1. : 0.) + uniform(-0.1, 0.1);
+    model.points().set_prestrain(A0);
+    compare("random pre-strain");
+  }
 } // namespace
 
 
@@ -749,5 +825,10 @@ main(int argc, char **argv)
   {
     check_contact<2>(onset);
     check_contact<3>(onset);
+  }
+  for (const unsigned int degree : {1, 2})
+  {
+    check_matrix_free<2>(degree);
+    check_matrix_free<3>(degree);
   }
 }

@@ -9,6 +9,7 @@
 
 #include <sulcus/model/manufactured_solution.h>
 #include <sulcus/model/material_points.h>
+#include <sulcus/model/matrix_free_force.h>
 #include <sulcus/model/term.h>
 #include <sulcus/model/vertex_mask.h>
 #include <sulcus/physics/cortical_profile.h>
@@ -109,6 +110,22 @@ namespace sulcus
              TrilinosWrappers::MPI::Vector       &residual,
              TrilinosWrappers::SparseMatrix      *tangent,
              TrilinosWrappers::MPI::Vector       *unconstrained = nullptr);
+
+    /**
+     * Whether residual-only passes (no tangent, no unconstrained residual)
+     * whose terms are point stresses or global terms (Term::cell_part())
+     * run matrix-free (MatrixFreeForce, built at the first such pass on
+     * each mesh) instead of through FEValues: the same residual up to
+     * round-off, about twice as fast on trilinear hexahedra
+     * (doc/benchmarks.md), for the explicit integrator, which evaluates
+     * thousands of residuals per mesh. Off by default.
+     */
+    void
+    use_matrix_free(bool enable);
+
+    /** Bytes per owned cell of the matrix-free data (0 if not built). */
+    std::size_t
+    matrix_free_memory_per_cell() const;
 
     /** The sparsity pattern of the tangent: cells plus terms' couplings. */
     void
@@ -239,7 +256,9 @@ namespace sulcus
     TermNeeds                               needs;
     TrilinosWrappers::MPI::Vector           ghosted;
     TrilinosWrappers::MPI::Vector           ghosted_old;
-    double                                  t_now = 0.;
+    MatrixFreeForce<dim>                    force;
+    bool                                    matrix_free = false;
+    double                                  t_now       = 0.;
   };
 } // namespace sulcus
 

@@ -145,6 +145,43 @@ namespace sulcus
     virtual void
     reinit();
 
+    /** How a term contributes at the cells (see cell_part()). */
+    enum class CellPart
+    {
+      /** Through assemble_cell(). */
+      cells,
+      /** As a stress P(F) at each material point (point_stress()). */
+      point_stress,
+      /** Not at all (a term of assemble_global() only). */
+      none
+    };
+
+    /**
+     * How the term contributes at the cells now (after set_time()). A
+     * residual-only pass whose terms are all point stresses or nothing at
+     * the cells can run matrix-free (Model::use_matrix_free()). The
+     * default is assemble_cell().
+     */
+    virtual CellPart
+    cell_part() const;
+
+    /**
+     * For a term whose cell_part() is a point stress: its first
+     * Piola–Kirchhoff stress at the @p n material points @p first to
+     * @p first + n − 1 (one cell's) for the deformation gradients @p F,
+     * added to @p P, and its energy per reference volume times @p JxW,
+     * added to @p energy; false if the state is not admissible there. The
+     * law of assemble_cell(), which must agree with it. Nothing by
+     * default.
+     */
+    virtual bool
+    point_stress(unsigned int          first,
+                 unsigned int          n,
+                 const Tensor<2, dim> *F,
+                 const double         *JxW,
+                 Tensor<2, dim>       *P,
+                 double               &energy);
+
     /**
      * Add the term's energy (to @p energy), residual and, if
      * @p local.with_matrix, tangent at one cell. Returns false if the state

@@ -110,6 +110,8 @@ namespace sulcus
      * below what a cell of this size would; 0 is off.
      */
     double mass_scaling_size = 0.;
+    /** The internal force by MatrixFree (Model::use_matrix_free()). */
+    bool matrix_free_force = true;
   };
 
   /** Inner linear solver of each Newton step. */

@@ -81,6 +81,12 @@ namespace sulcus
       return on;
     }
 
+    typename Term<dim>::CellPart
+    cell_part() const override
+    {
+      return Term<dim>::CellPart::none;
+    }
+
     void
     reinit() override;
 

@@ -42,6 +42,38 @@ namespace sulcus
       h = access->growth.current_thickness();
     }
 
+    typename Term<dim>::CellPart
+    cell_part() const override
+    {
+      return Term<dim>::CellPart::point_stress;
+    }
+
+    bool
+    point_stress(const unsigned int    first,
+                 const unsigned int    n,
+                 const Tensor<2, dim> *F,
+                 const double         *JxW,
+                 Tensor<2, dim>       *P,
+                 double               &energy) override
+    {
+      for (unsigned int q = 0; q < n; ++q)
+      {
+        const unsigned int k = first + q;
+        if (!elastic_response(access->points,
+                              k,
+                              access->points.growth(k),
+                              access->profile,
+                              h,
+                              F[q],
+                              false,
+                              response))
+          return false;
+        P[q] += response.P;
+        energy += response.energy * JxW[q];
+      }
+      return true;
+    }
+
     bool
     assemble_cell(const CellState<dim> &state,
                   LocalSystem          &local,

@@ -73,6 +73,13 @@ namespace sulcus
       eta = dt > 0. ? viscosity / dt : 0.;
     }
 
+    typename Term<dim>::CellPart
+    cell_part() const override
+    {
+      // No step length (the explicit dynamics): nothing to add.
+      return eta > 0. ? Term<dim>::CellPart::cells : Term<dim>::CellPart::none;
+    }
+
     bool
     assemble_cell(const CellState<dim> &state,
                   LocalSystem          &local,
