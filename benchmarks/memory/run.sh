@@ -1,0 +1,73 @@
+#!/bin/sh
+# Peak resident memory of a quasi-static and an explicit run of the 3D
+# ellipsoid at 0.11 M and 0.75 M cells and (explicit only: the
+# quasi-static run would need about 18 GB there) 0.86 M cells (global
+# and cortex refinements of ellipsoid_3d.prm / ellipsoid_3d_explicit.prm,
+# 3+2, 4+2 and 5+1), on NP
+# ranks: every rank runs under /usr/bin/time, and the peaks of the ranks
+# are summed. A quasi-static run takes its first step (Newton with CG +
+# ML AMG; one tangent, its preconditioner and the solves); an explicit run
+# two reported steps (about 20 leapfrog steps and a Lanczos estimate, with
+# self-contact). No solution output. Writes results.csv: case, refinements,
+# cells, DoFs, wall time, summed peak, peak per cell and per DoF, and the
+# increment per cell between consecutive sizes (what a cell costs beyond
+# the program's fixed footprint of libraries and buffers).
+# doc/benchmarks.md, "Memory per cell", reads it.
+#
+#   benchmarks/memory/run.sh [BUILD_DIR] [NP]
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+build=${1:-$top/build}
+np=${2:-2}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# "global cortex" refinement pairs
+quasi_static_sizes="3 2
+4 2"
+explicit_sizes="3 2
+4 2
+5 1"
+
+echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell" \
+  > "$here/results.csv"
+for case in quasi_static explicit; do
+  prm=ellipsoid_3d.prm
+  steps=1
+  sizes=$quasi_static_sizes
+  if [ "$case" = explicit ]; then
+    prm=ellipsoid_3d_explicit.prm
+    steps=2
+    sizes=$explicit_sizes
+  fi
+  last_cells=""
+  last_bytes=""
+  echo "$sizes" | while read -r g c; do
+    sed -e "s/^\( *set Global refinements *=\).*/\1 $g/" \
+        -e "s/^\( *set Cortex refinements *=\).*/\1 $c/" \
+        "$top/parameter_files/$prm" > "$work/case.prm"
+    printf 'subsection Output\n  set Write solution = false\n  set Write surface = false\nend\n' \
+      >> "$work/case.prm"
+    rm -rf "$work/out" "$work"/mem.*
+    start=$(date +%s.%N)
+    mpirun -np "$np" sh -c \
+      'exec /usr/bin/time -f %M -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' \
+      "$work/mem" "$build/sulcus" --output-dir "$work/out" \
+      --stop-after-step "$steps" "$work/case.prm" < /dev/null > "$work/log" 2>&1 || true
+    end=$(date +%s.%N)
+    kb=$(cat "$work"/mem.* | awk '{ s += $1 } END { print s }')
+    cells=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+                     { n = $c["n_active_cells"]; d = $c["n_dofs"] }
+                     END { print n "," d }' "$work/out/statistics.csv")
+    n=${cells%,*}
+    bytes=$((kb * 1024))
+    inc=""
+    [ -n "$last_cells" ] && inc=$(( (bytes - last_bytes) / (n - last_cells) ))
+    echo "$case,$g,$c,$cells,$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }'),$((kb / 1024)),$((bytes / n)),$(awk -v b="$bytes" -v d="${cells#*,}" 'BEGIN { printf "%d", b / d }'),$inc" \
+      | tee -a "$here/results.csv"
+    last_cells=$n
+    last_bytes=$bytes
+  done
+done
