@@ -9,11 +9,12 @@
 #  2. ellipsoid_smooth.csv: the same on the 3D ellipsoid (ellipsoid.prm,
 #     t <= 0.2), one run each.
 #  3. ellipsoid_full.csv: the 3D ellipsoid to t = 1 with self-contact by
-#     the explicit dynamics: steps, wall time, GI at the peer's times
-#     (0.32, 0.42, 0.53) and at t = 1, crossing faces, largest
-#     penetration, min det F.
+#     the explicit dynamics, one row per reported step (wall time, leapfrog
+#     steps, stable step, contact share of ω², GI, min det F, contact
+#     pairs, penetration, crossing faces); ellipsoid_full_summary.csv: the
+#     totals, GI at the peer's times (0.32, 0.42, 0.53) and at t = 1.
 #
-#   benchmarks/explicit/run.sh [BUILD_DIR] [NP] [PARTS]   (PARTS: "1 2 3")
+#   [KEEP=DIR] benchmarks/explicit/run.sh [BUILD_DIR] [NP] [PARTS]   (PARTS: "1 2 3")
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -88,25 +89,41 @@ if echo "$parts" | grep -q 2; then
 fi
 
 if echo "$parts" | grep -q 3; then
-  csv="$here/ellipsoid_full.csv"
-  w=$(run "$here/ellipsoid.prm" explicit 0.01 10 1 "$work/full")
-  python3 - "$work/full" "$w" "$np" > "$csv" <<'PY'
+  # KEEP=DIR keeps the run's output (solution, surfaces) in DIR.
+  full=${KEEP:-$work/full}
+  w=$(run "$here/ellipsoid.prm" explicit 0.01 10 1 "$full")
+  python3 - "$full" "$w" "$np" "$here/ellipsoid_full.csv" \
+    "$here/ellipsoid_full_summary.csv" <<'PY'
 import csv, sys
-d, wall, np = sys.argv[1], float(sys.argv[2]), sys.argv[3]
+d, wall, np, per_step, summary = sys.argv[1:6]
+wall = float(wall)
 rows = list(csv.DictReader(open(d + '/statistics.csv')))
-ex = list(csv.DictReader(open(d + '/explicit.csv')))
+ex = {round(float(r['t']), 6): r for r in csv.DictReader(open(d + '/explicit.csv'))}
 def gi(t):
     return min(rows, key=lambda r: abs(float(r['t']) - t))['gyrification_index']
 def largest(k):
     return max(float(r[k] or 0) for r in rows)
-print('np,wall_s,explicit_steps,cutbacks,GI_0.32,GI_0.42,GI_0.53,GI_1,'
-      'max_self_intersections,max_relative_penetration,min_J')
-print('%s,%.1f,%d,%d,%s,%s,%s,%s,%d,%.4f,%.3f' % (
-    np, wall, sum(int(r['steps']) for r in ex),
-    sum(int(r['cutbacks']) for r in ex), gi(0.32), gi(0.42), gi(0.53), gi(1.0),
-    largest('self_intersections'), largest('max_relative_penetration'),
-    min(float(r['min_J']) for r in rows)))
+with open(per_step, 'w') as out:
+    out.write('t,wall_s,explicit_steps,stable_step,omega_max,coupling_share,'
+              'kinetic_ratio,cutbacks,gyrification_index,min_J,contact_pairs,'
+              'max_relative_penetration,self_intersections\n')
+    for r in rows[1:]:
+        e = ex[round(float(r['t']), 6)]
+        out.write(','.join([r['t'], r['wall_time_s'], e['steps'],
+                            e['stable_step'], e['omega_max'],
+                            e['coupling_share'], e['kinetic_ratio'],
+                            e['cutbacks'], r['gyrification_index'], r['min_J'],
+                            r['contact_pairs'], r['max_relative_penetration'],
+                            r['self_intersections']]) + '\n')
+with open(summary, 'w') as out:
+    out.write('np,wall_s,explicit_steps,cutbacks,GI_0.32,GI_0.42,GI_0.53,'
+              'GI_1,max_self_intersections,max_relative_penetration,min_J\n')
+    out.write('%s,%.1f,%d,%d,%s,%s,%s,%s,%d,%.4f,%.3f\n' % (
+        np, wall, sum(int(e['steps']) for e in ex.values()),
+        sum(int(e['cutbacks']) for e in ex.values()), gi(0.32), gi(0.42),
+        gi(0.53), gi(1.0), largest('self_intersections'),
+        largest('max_relative_penetration'),
+        min(float(r['min_J']) for r in rows)))
 PY
-  cat "$csv"
-  cp "$work/full/surface-final.ply" "$here/ellipsoid-final.ply" 2>/dev/null || true
+  cat "$here/ellipsoid_full_summary.csv"
 fi

@@ -405,11 +405,44 @@ namespace sulcus
                   << disc->dof_handler.n_dofs() << " dofs, built in "
                   << std::setprecision(3) << context.wall_time() << " s"
                   << std::endl;
+    report_memory("before output");
     Statistics unused;
     StepInfo   info;
     info.stage = index;
     info.final = true;
     postprocessors->execute(*access, info, unused);
+    report_memory("after output");
+  }
+
+
+
+  template <int dim>
+  void
+  Stage<dim>::report_memory(const std::string &when) const
+  {
+    // Summed over the ranks and divided by the global cells, so that the
+    // numbers are those of the whole run at any number of ranks.
+    Utilities::System::MemoryStats stats;
+    Utilities::System::get_memory_stats(stats);
+    const double cells    = disc->triangulation.n_global_active_cells();
+    const auto   per_cell = [&](const double bytes)
+    { return Utilities::MPI::sum(bytes, disc->comm) / cells; };
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(0)
+         << "memory: per cell, summed over the ranks, " << when
+         << ": triangulation "
+         << per_cell(disc->triangulation.memory_consumption())
+         << " B, DoF handler "
+         << per_cell(disc->dof_handler.memory_consumption())
+         << " B, constraints "
+         << per_cell(disc->constraints.memory_consumption())
+         << " B, material points "
+         << per_cell(double(model->points().memory_per_point())
+                     * model->points().n_points_per_cell()
+                     * disc->triangulation.n_locally_owned_active_cells())
+         << " B; resident " << per_cell(1024. * stats.VmRSS)
+         << " B, peak resident " << per_cell(1024. * stats.VmHWM) << " B";
+    context.pcout << line.str() << std::endl;
   }
 
 

@@ -202,6 +202,13 @@ namespace sulcus
     report_mesh() const;
 
     /**
+     * Log the memory of the mesh's structures and the peak resident memory
+     * so far, per cell (`--mesh-only`: what the mesh itself costs).
+     */
+    void
+    report_memory(const std::string &when) const;
+
+    /**
      * Move the new coarse mesh onto the deformed outer surface of
      * @p previous (Registration) and log the fit.
      */

@@ -4,6 +4,7 @@
 #include <Sacado.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "contact_term.h"
@@ -115,6 +116,7 @@ namespace sulcus
                                    double         &energy)
   {
     unsigned int acting = 0;
+    edge_gaps.assign(edges.size(), std::numeric_limits<double>::infinity());
     if constexpr (dim == 3)
     {
       constexpr unsigned int N = 12;
@@ -138,6 +140,7 @@ namespace sulcus
           if (!(pair.distance < guard * (1. + 0.5 * onset)))
             continue;
           ++acting;
+          edge_gaps[i] = std::min(edge_gaps[i], pair.distance);
           const std::array<unsigned int, 4>    v{{a, b, c, d}};
           std::vector<types::global_dof_index> dofs(N);
           AD2                                  x[N];
@@ -149,9 +152,11 @@ namespace sulcus
               dofs[n] = surface.dof(v[j], k);
             }
           const auto [distance, mollifier] = segment_distance<AD2>(x, pair);
-          const AD2 e
-            = mollifier * kA
-              * penalty_potential<AD2>(guard - distance, onset * guard);
+          const AD2 e                      = mollifier * kA
+                        * contact_potential<AD2>(distance,
+                                                 guard,
+                                                 onset * guard,
+                                                 barrier * guard);
           add_differentiated(e, dofs, with_matrix, add, energy);
         }
       }

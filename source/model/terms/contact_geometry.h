@@ -63,6 +63,63 @@ namespace sulcus
       return 0.5 * r * r + w * w / 24.;
     }
 
+    /**
+     * The barrier per unit k A at the distance φ, active within @p b of
+     * the partner (b a part of the skin; 0: off):
+     *
+     *   β = −b² (φ/b − 1)² ln(φ/b)   for 0 < φ < b,   0 for φ ≥ b,
+     *
+     * zero with its first two derivatives at φ = b, so the law stays C²
+     * there, and infinite at φ = 0. The penalty alone bounds the force a
+     * pressed contact can take (k A δ at φ = 0): in a fold of one cell,
+     * walls driven harder than that pass through each other at any step
+     * length, whereas the barrier's force grows without bound, so a short
+     * enough step always holds them (doc/theory.md, "Contact").
+     */
+    template <typename T>
+    T
+    barrier_potential(const T &phi, const double b)
+    {
+      using std::log;
+      if (!(b > 0.) || !(phi < b))
+        return T(0.);
+      const T x = phi / b;
+      return -b * b * (x - 1.) * (x - 1.) * log(x);
+    }
+
+    /**
+     * d²β/dφ² at @p phi over the penalty's k A (the factor by which the
+     * barrier raises the pair's stiffness, minus one), for the bound of
+     * the stable step.
+     */
+    inline double
+    barrier_stiffness(const double phi, const double b)
+    {
+      if (!(b > 0.) || !(phi < b))
+        return 0.;
+      if (!(phi > 0.))
+        return std::numeric_limits<double>::infinity();
+      const double x = phi / b;
+      return -2. * std::log(x) - 4. * (x - 1.) / x
+             + (x - 1.) * (x - 1.) / (x * x);
+    }
+
+    /**
+     * The contact law per unit k A of a pair at the distance φ with the
+     * skin δ: the penalty of the overlap δ − φ (with its onset width
+     * @p w) and the barrier within @p b.
+     */
+    template <typename T>
+    T
+    contact_potential(const T     &phi,
+                      const double delta,
+                      const double w,
+                      const double b)
+    {
+      return penalty_potential<T>(delta - phi, w)
+             + barrier_potential<T>(phi, b);
+    }
+
     /** |v|, templated for Sacado. */
     template <int dim, typename T>
     T

@@ -60,6 +60,15 @@ namespace sulcus
                       "push each other apart once they come closer than "
                       "this fraction of the skin (the vertex terms cannot "
                       "see edges passing through each other). 0: off.");
+    prm.declare_entry("Barrier",
+                      "0.5",
+                      Patterns::Double(0.),
+                      "Within this fraction of the skin (and of the edge "
+                      "guard's distance) a barrier adds to the penalty a "
+                      "force that grows without bound as the gap closes "
+                      "(doc/theory.md, \"Contact\"), so walls pressed "
+                      "harder than the penalty can hold still do not pass "
+                      "through each other. 0: the penalty alone.");
     prm.declare_entry("Proximity",
                       "1",
                       Patterns::Double(),
@@ -88,6 +97,7 @@ namespace sulcus
     skin       = prm.get_double("Skin");
     onset      = prm.get_double("Onset");
     edge_guard = prm.get_double("Edge guard");
+    barrier    = prm.get_double("Barrier");
     proximity  = prm.get_double("Proximity");
     use_plane  = prm.get_bool("Symmetry plane");
     prm.leave_subsection();
@@ -99,6 +109,9 @@ namespace sulcus
     if (!(onset < 2.))
       throw InputError("Contact/Onset",
                        "the onset width must be below 2 (twice the skin)");
+    if (!(barrier <= 1.))
+      throw InputError("Contact/Barrier",
+                       "the barrier must lie within the skin (at most 1)");
     if (!(proximity > reach()))
       throw InputError("Contact/Proximity",
                        "the proximity distance must exceed the reach of the "
@@ -293,9 +306,12 @@ namespace sulcus
         x[i] = AD2(N, i, AD1(N, i, surface.position(surface.face(f)[j])[c]));
       }
     }
-    const AD2 overlap = delta - feature_distance<dim>(x, feature);
-    const AD2 e
-      = kA * internal::contact::penalty_potential<AD2>(overlap, onset * delta);
+    const AD2 e = kA
+                  * internal::contact::contact_potential<AD2>(
+                    feature_distance<dim>(x, feature),
+                    delta,
+                    onset * delta,
+                    barrier * delta);
     add_differentiated(e, pair_dofs(s, f), with_matrix, add, energy);
   }
 
@@ -334,7 +350,9 @@ namespace sulcus
     if (!(gap < reach() * surface.spacing(s)))
       return;
     const double kA = k * surface.tributary_measure(s);
-    // The unknown is the slave's coordinate normal to the plane.
+    // The unknown is the slave's coordinate normal to the plane. The gap
+    // is signed, so the penalty pushes back on either side and the plane
+    // needs no barrier (a vertex of an imported mesh may start beyond it).
     const AD2 x(1, 0, AD1(1, 0, surface.position(s)[plane->axis]));
     const AD2 e = kA
                   * internal::contact::penalty_potential<AD2>(
@@ -384,6 +402,7 @@ namespace sulcus
           penetration[i] = std::max(penetration[i], delta - gap);
       }
     }
+    edge_gaps.clear();
     edge_pairs = edge_guard > 0. ? add_edge_pairs(with_matrix, add, sum) : 0;
     energy += sum;
     last_energy = sum;
@@ -455,9 +474,32 @@ namespace sulcus
       if ((!near && !on_plane) || !mass.in_local_range(dof)
           || !(mass(dof) > 0.))
         continue;
+      // The barrier stiffens a pair as its gap closes: the gap of the last
+      // assembly (the integrator assembles before it asks).
+      const double delta = skin * surface.spacing(s);
       const double kA
-        = penalty * K / surface.spacing(s) * surface.tributary_measure(s);
+        = penalty * K / surface.spacing(s) * surface.tributary_measure(s)
+          * (1.
+             + internal::contact::barrier_stiffness(delta - penetration[i],
+                                                    barrier * delta));
       bound = std::max(bound, (near ? 2. : 1.) * kA / mass(dof));
+    }
+    // Two edges pressed by the guard, with the mass of the owned end.
+    for (unsigned int i = 0; i < std::min(edge_gaps.size(), edges.size()); ++i)
+    {
+      const auto [a, b] = edges[i];
+      const auto dof    = surface.dof(a, 0);
+      if (!std::isfinite(edge_gaps[i]) || !mass.in_local_range(dof)
+          || !(mass(dof) > 0.))
+        continue;
+      const double spacing = std::min(surface.spacing(a), surface.spacing(b));
+      const double guard   = edge_guard * skin * spacing;
+      const double kA
+        = penalty * K * spacing
+          * (1.
+             + internal::contact::barrier_stiffness(edge_gaps[i],
+                                                    barrier * guard));
+      bound = std::max(bound, 2. * kA / mass(dof));
     }
     return bound;
   }

@@ -314,6 +314,7 @@ namespace sulcus
     double                  skin       = 0.2;
     double                  onset      = 0.;
     double                  edge_guard = 0.5;
+    double                  barrier    = 0.5;
     double                  proximity  = 1.;
     bool                    use_plane  = true;
     bool                    on         = false;
@@ -328,6 +329,11 @@ namespace sulcus
     std::vector<std::vector<std::array<unsigned int, 2>>> edge_candidates;
     /** Edge pairs acting at the last assembly (owned edges). */
     unsigned int edge_pairs = 0;
+    /**
+     * The smallest distance of each owned edge to an edge that the guard
+     * pushes at the last assembly (∞ if none): the barrier's stiffness.
+     */
+    std::vector<double> edge_gaps;
     /** Pairs the sparsity pattern holds (a superset of the candidates). */
     std::set<std::pair<unsigned int, unsigned int>> pattern;
     mutable bool                                    changed = true;
