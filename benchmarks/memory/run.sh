@@ -3,18 +3,21 @@
 # ellipsoid at 0.11 M and 0.75 M cells and (explicit only: the
 # quasi-static run would need about 18 GB there) 0.86 M cells (global
 # and cortex refinements of ellipsoid_3d.prm / ellipsoid_3d_explicit.prm,
-# 3+2, 4+2 and 5+1), on NP
-# ranks: every rank runs under /usr/bin/time, and the peaks of the ranks
-# are summed. A quasi-static run takes its first step (Newton with CG +
-# ML AMG; one tangent, its preconditioner and the solves); an explicit run
-# two reported steps (about 20 leapfrog steps and a Lanczos estimate, with
-# self-contact). No solution output. Writes results.csv: case, refinements,
-# cells, DoFs, wall time, summed peak, peak per cell and per DoF, and the
-# increment per cell between consecutive sizes (what a cell costs beyond
-# the program's fixed footprint of libraries and buffers).
+# 3+2, 4+2 and 5+1), and of `--mesh-only` on the same three meshes (what
+# the mesh costs by itself), on NP ranks: every rank runs under
+# /usr/bin/time, and the peaks of the ranks are summed. A quasi-static run
+# takes its first step (Newton with CG + ML AMG; one tangent, its
+# preconditioner and the solves); an explicit run two reported steps
+# (about 20 leapfrog steps and a Lanczos estimate, with self-contact). No
+# solution output. Writes results.csv: case, refinements, cells, DoFs,
+# wall time, summed peak, peak per cell and per DoF, the increment per
+# cell between consecutive sizes (what a cell costs beyond the program's
+# fixed footprint of libraries and buffers), and the per-cell memory of
+# the triangulation, the DoF handler, the constraints and the material
+# points from the run's last "memory:" line.
 # doc/benchmarks.md, "Memory per cell", reads it.
 #
-#   benchmarks/memory/run.sh [BUILD_DIR] [NP]
+#   [CASES="quasi_static explicit mesh_only"] benchmarks/memory/run.sh [BUILD_DIR] [NP]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -30,18 +33,20 @@ quasi_static_sizes="3 2
 explicit_sizes="3 2
 4 2
 5 1"
+cases=${CASES:-quasi_static explicit mesh_only}
 
-echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell" \
+echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell,triangulation_bytes_per_cell,dof_handler_bytes_per_cell,constraints_bytes_per_cell,material_points_bytes_per_cell" \
   > "$here/results.csv"
-for case in quasi_static explicit; do
+for case in $cases; do
   prm=ellipsoid_3d.prm
-  steps=1
+  how="--stop-after-step 1"
   sizes=$quasi_static_sizes
-  if [ "$case" = explicit ]; then
+  if [ "$case" != quasi_static ]; then
     prm=ellipsoid_3d_explicit.prm
-    steps=2
+    how="--stop-after-step 2"
     sizes=$explicit_sizes
   fi
+  [ "$case" = mesh_only ] && how=--mesh-only
   last_cells=""
   last_bytes=""
   echo "$sizes" | while read -r g c; do
@@ -55,17 +60,19 @@ for case in quasi_static explicit; do
     mpirun -np "$np" sh -c \
       'exec /usr/bin/time -f %M -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' \
       "$work/mem" "$build/sulcus" --output-dir "$work/out" \
-      --stop-after-step "$steps" "$work/case.prm" < /dev/null > "$work/log" 2>&1 || true
+      $how "$work/case.prm" < /dev/null > "$work/log" 2>&1 || true
     end=$(date +%s.%N)
     kb=$(cat "$work"/mem.* | awk '{ s += $1 } END { print s }')
-    cells=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
-                     { n = $c["n_active_cells"]; d = $c["n_dofs"] }
-                     END { print n "," d }' "$work/out/statistics.csv")
+    # Cells and DoFs from the log's "N cells, D dofs" line, the
+    # structures from its last "memory:" line.
+    cells=$(sed -n 's/^sulcus: .* \([0-9]*\) cells, \([0-9]*\) dofs.*/\1,\2/p' "$work/log" | tail -n 1)
+    parts=$(grep '^memory:' "$work/log" | tail -n 1 |
+            sed 's/.*triangulation \([0-9]*\) B, DoF handler \([0-9]*\) B, constraints \([0-9]*\) B, material points \([0-9]*\) B.*/\1,\2,\3,\4/')
     n=${cells%,*}
     bytes=$((kb * 1024))
     inc=""
     [ -n "$last_cells" ] && inc=$(( (bytes - last_bytes) / (n - last_cells) ))
-    echo "$case,$g,$c,$cells,$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }'),$((kb / 1024)),$((bytes / n)),$(awk -v b="$bytes" -v d="${cells#*,}" 'BEGIN { printf "%d", b / d }'),$inc" \
+    echo "$case,$g,$c,$cells,$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }'),$((kb / 1024)),$((bytes / n)),$(awk -v b="$bytes" -v d="${cells#*,}" 'BEGIN { printf "%d", b / d }'),$inc,$parts" \
       | tee -a "$here/results.csv"
     last_cells=$n
     last_bytes=$bytes

@@ -217,6 +217,7 @@ namespace sulcus
                         context.is_root(),
                         !directory.empty());
       const std::string failure = current->run(statistics, step, &checkpoints);
+      current->report_memory("after stage " + std::to_string(k + 1));
       if (!failure.empty())
         return failure;
       if (current->stopped())

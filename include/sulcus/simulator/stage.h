@@ -197,16 +197,18 @@ namespace sulcus
     const Scene<dim> &
     scene() const;
 
-  private:
-    void
-    report_mesh() const;
-
     /**
-     * Log the memory of the mesh's structures and the peak resident memory
-     * so far, per cell (`--mesh-only`: what the mesh itself costs).
+     * Log the memory of the mesh's structures and the resident memory (now
+     * and at its peak so far), per cell and summed over the ranks, with
+     * @p when saying at which point of the run (`--mesh-only`: what the
+     * mesh itself costs).
      */
     void
     report_memory(const std::string &when) const;
+
+  private:
+    void
+    report_mesh() const;
 
     /**
      * Move the new coarse mesh onto the deformed outer surface of
