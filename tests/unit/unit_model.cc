@@ -15,7 +15,8 @@
 //     first, give the statistics of one long stage;
 //  6. the self-contact term with active pairs (two blocks closer than the
 //     skin, non-matching meshes): the same finite-difference consistency,
-//     and the couplings of its candidate pairs in the sparsity pattern;
+//     with and without the barrier, and the couplings of its candidate
+//     pairs in the sparsity pattern;
 //  7. the stable step of the explicit dynamics: the Lanczos estimate of
 //     ω²_max against the tangent's largest eigenvalue (many iterations on
 //     the assembled matrix), and leapfrog steps at the estimated stable
@@ -47,6 +48,9 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "../tests.h"
 
@@ -349,7 +353,7 @@ end
    */
   template <int dim>
   void
-  check_contact(const std::string &onset)
+  check_contact(const std::string &onset, const std::string &barrier)
   {
     Setup<dim>  s("set Dimension = " + std::to_string(dim) + R"(
 subsection Scene
@@ -368,9 +372,11 @@ subsection Cortex
   set Thickness = 1000
 end
 subsection Contact
-  set Enable = true
-  set Onset  = )" + onset
-                 + R"(
+  set Enable  = true
+  set Onset   = )"
+                 + onset + R"(
+  set Barrier = )"
+                 + barrier + R"(
 end
 )");
     Model<dim> &model = *s.model;
@@ -381,14 +387,16 @@ end
     check_consistency(s,
                       std::to_string(dim)
                         + "D: two blocks closer than the contact skin, onset "
-                        + onset,
+                        + onset + ", barrier " + barrier,
                       random_vector(s.disc, 1e-3),
                       1e-7);
     // Every facing vertex is in contact: 9 + 11 in 2D, 25 + 36 in 3D; in
-    // 3D the edges of the two faces that cross at the gap are guarded.
+    // 3D the edges of the two faces that cross at the gap are guarded. The
+    // gap is within half the skin, so the barrier acts: a larger energy.
     for (const auto &term : model.terms())
       for (const auto &[column, value] : term->statistics())
-        if (column == "contact_pairs" || column == "contact_edge_pairs")
+        if (column == "contact_pairs" || column == "contact_edge_pairs"
+            || column == "contact_energy")
           deallog << column << ": " << value << std::endl;
   }
 
@@ -821,10 +829,13 @@ main(int argc, char **argv)
   check_prestrain();
   check_stages();
   check_stable_step();
-  for (const std::string onset : {"0", "1.9"})
+  for (const auto &[onset, barrier] :
+       std::vector<std::pair<std::string, std::string>>{{"0", "0"},
+                                                        {"0", "0.5"},
+                                                        {"1.9", "0.5"}})
   {
-    check_contact<2>(onset);
-    check_contact<3>(onset);
+    check_contact<2>(onset, barrier);
+    check_contact<3>(onset, barrier);
   }
   for (const unsigned int degree : {1, 2})
   {
