@@ -2,8 +2,8 @@
 # The effect of mass scaling on an explicit result: the 3D ellipsoid of
 # ellipsoid_3d_explicit.prm (17,388 cells, contact on, 2 ranks) to
 # t = END without mass scaling and with `Mass scaling size` = each of
-# SIZES (cells whose shortest reference edge is below it get the density
-# ρ (size/edge)²). Writes mass_scaling.csv: per run and reported step
+# SIZES (cells whose own largest frequency exceeds that of a cube of that
+# edge get the density ρ times the ratio squared). Writes mass_scaling.csv: per run and reported step
 # (every 0.05 of t) the elastic energy, GI, volume, min J and penetration,
 # and mass_scaling_summary.csv: per run the share of cells scaled, the
 # added mass, the leapfrog steps, the wall time and the largest relative

@@ -503,6 +503,17 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  Model<dim>::raise_mass(TrilinosWrappers::MPI::Vector &mass,
+                         const double                   omega_square) const
+  {
+    for (const auto &term : term_list)
+      term->raise_mass(mass, omega_square);
+  }
+
+
+
+  template <int dim>
   double
   Model<dim>::dissipated_energy() const
   {

@@ -188,6 +188,14 @@ namespace sulcus
 
 
   template <int dim>
+  void
+  Term<dim>::raise_mass(TrilinosWrappers::MPI::Vector &, const double) const
+  {
+  }
+
+
+
+  template <int dim>
   double
   Term<dim>::dissipated_energy() const
   {

@@ -1,26 +1,30 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/component_mask.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <sulcus/model/discretisation.h>
 #include <sulcus/solver/damped_dynamics.h>
+#include <sulcus/solver/element_frequency.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace sulcus
 {
   namespace
   {
-    /** A number in [-1, 1] from a DoF index (splitmix64). */
+    /** A number in [-1, 1] from a key (splitmix64). */
     double
-    pseudo_random(const types::global_dof_index i)
+    pseudo_random(const std::uint64_t key)
     {
-      std::uint64_t z = static_cast<std::uint64_t>(i) + 0x9e3779b97f4a7c15ULL;
+      std::uint64_t z = key + 0x9e3779b97f4a7c15ULL;
       z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
       z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
       z               = z ^ (z >> 31);
@@ -82,6 +86,7 @@ namespace sulcus
   DampedDynamics<dim>::reinit(const double density, const double scaling_size)
   {
     for (auto *v : {&mass,
+                    &base_mass,
                     &inverse_mass,
                     &inverse_sqrt_mass,
                     &force,
@@ -91,15 +96,25 @@ namespace sulcus
       disc.reinit_owned(*v);
     // Per cell: the density and, for the report, the volumes with and
     // without scaling.
-    double scaled = 0., volume = 0., scaled_volume = 0.;
+    double                scaled = 0., volume = 0., scaled_volume = 0.;
+    double                stiffest = 0.;
+    ElementFrequency<dim> frequency(disc.mapping,
+                                    disc.fe,
+                                    disc.quadrature,
+                                    model.profile().bulk_ratio);
+    // A cube of edge a has ω² = ω²_unit / a²: a cell above that is made
+    // heavier by the ratio, so that its own limit is the cube's.
+    const double limit = scaling_size > 0. ? frequency.unit_cube_omega_square()
+                                               / (scaling_size * scaling_size)
+                                           : 0.;
     model.assemble_lumped_mass(
       mass,
       [&](const typename DoFHandler<dim>::active_cell_iterator &cell)
       {
-        const double edge    = cell->minimum_vertex_distance();
-        const double factor  = edge < scaling_size
-                                 ? (scaling_size / edge) * (scaling_size / edge)
-                                 : 1.;
+        const double omega_square
+          = limit > 0. ? frequency.omega_square(cell) : 0.;
+        const double factor  = omega_square > limit ? omega_square / limit : 1.;
+        stiffest             = std::max(stiffest, omega_square);
         const double measure = cell->measure();
         scaled += factor > 1. ? 1. : 0.;
         volume += measure;
@@ -113,19 +128,103 @@ namespace sulcus
     result.added_mass   = Utilities::MPI::sum(scaled_volume, disc.comm)
                           / Utilities::MPI::sum(volume, disc.comm)
                         - 1.;
+    stiffest = Utilities::MPI::max(stiffest, disc.comm);
+    if (stiffest > 0.)
+      result.stiffest_size = scaling_size * std::sqrt(limit / stiffest);
+    base_mass = mass;
+    update_inverse_mass();
+    set_lanczos_start();
+    return result;
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::set_lanczos_start()
+  {
+    // The key of a DoF is its support point on the reference mesh and its
+    // component, which do not depend on the partition (the global DoF
+    // numbers do): the same start vector, so the same estimate to
+    // round-off on any number of ranks.
+    std::map<types::global_dof_index, Point<dim>> points;
+    DoFTools::map_dofs_to_support_points(disc.mapping,
+                                         disc.dof_handler,
+                                         points);
+    std::vector<IndexSet> components;
+    for (unsigned int c = 0; c < dim; ++c)
+    {
+      std::vector<bool> mask(dim, false);
+      mask[c] = true;
+      components.push_back(
+        DoFTools::extract_dofs(disc.dof_handler, ComponentMask(mask)));
+    }
+    lanczos_start.assign(disc.owned_dofs.n_elements(), 0.);
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+    {
+      const auto i     = disc.owned_dofs.nth_index_in_set(k);
+      const auto point = points.find(i);
+      if (point == points.end())
+        continue;
+      std::uint64_t key = 0;
+      for (unsigned int c = 0; c < dim; ++c)
+        if (components[c].is_element(i))
+          key = c;
+      for (unsigned int d = 0; d < dim; ++d)
+        key = key * 0x100000001b3ULL
+              ^ static_cast<std::uint64_t>(
+                std::llround(point->second[d] * 1073741824.));
+      lanczos_start[k] = pseudo_random(key);
+    }
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::update_inverse_mass()
+  {
     // The owned DoFs of a p4est mesh are one contiguous range, in the
     // order of the local elements.
     for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
     {
-      const auto   i = disc.owned_dofs.nth_index_in_set(k);
-      const double m = mass.begin()[k];
-      if (!disc.constraints.is_constrained(i) && m > 0.)
-      {
-        inverse_mass.begin()[k]      = 1. / m;
-        inverse_sqrt_mass.begin()[k] = 1. / std::sqrt(m);
-      }
+      const auto   i          = disc.owned_dofs.nth_index_in_set(k);
+      const double m          = mass.begin()[k];
+      const bool   free       = !disc.constraints.is_constrained(i) && m > 0.;
+      inverse_mass.begin()[k] = free ? 1. / m : 0.;
+      inverse_sqrt_mass.begin()[k] = free ? 1. / std::sqrt(m) : 0.;
     }
-    return result;
+  }
+
+
+
+  template <int dim>
+  double
+  DampedDynamics<dim>::limit_coupling(const double omega_square,
+                                      TrilinosWrappers::MPI::Vector &v)
+  {
+    scratch = mass;
+    model.raise_mass(mass, omega_square);
+    bool changed = false;
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+      if (mass.begin()[k] > scratch.begin()[k])
+      {
+        v.begin()[k] *= scratch.begin()[k] / mass.begin()[k];
+        changed = true;
+      }
+    if (changed)
+      update_inverse_mass();
+    return mass.mean_value() / base_mass.mean_value() - 1.;
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::restore_mass()
+  {
+    mass = base_mass;
+    update_inverse_mass();
   }
 
 
@@ -245,7 +344,7 @@ namespace sulcus
       disc.reinit_owned(*v);
     for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
       if (inverse_mass.begin()[k] > 0.)
-        q.begin()[k] = pseudo_random(disc.owned_dofs.nth_index_in_set(k));
+        q.begin()[k] = lanczos_start[k];
     q /= q.l2_norm();
 
     std::vector<double> alpha, beta;

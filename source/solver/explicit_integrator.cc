@@ -57,7 +57,7 @@ namespace sulcus
                        a.output_directory + "/explicit.csv",
                        "t,steps,dt,stable_step,omega_max,lanczos_gap,"
                        "coupling_share,kinetic_energy,elastic_energy,"
-                       "kinetic_ratio,cutbacks",
+                       "kinetic_ratio,cutbacks,contact_mass",
                        a.resumed);
   }
 
@@ -73,7 +73,8 @@ namespace sulcus
                     << prm_.mass_scaling_size << " raises the density of "
                     << std::setprecision(3) << 100. * scaling.scaled_cells
                     << " % of the cells and adds " << 100. * scaling.added_mass
-                    << " % to the mass" << std::endl;
+                    << " % to the mass (the stiffest cell acts like a cube of "
+                    << scaling.stiffest_size << ")" << std::endl;
     // The spectrum of the new mesh is not that of the old one.
     estimated_at = -1.;
   }
@@ -104,9 +105,15 @@ namespace sulcus
   {
     const FrequencyEstimate e
       = dynamics->estimate_frequency(u, t, prm_.lanczos_iterations);
-    omega_square   = e.omega_square();
+    // With contact mass scaling the pressed nodes are made heavier until
+    // the pairs add no more than that share.
+    const double couplings
+      = contact_scaling()
+          ? std::min(e.couplings, prm_.contact_mass_scaling * e.upper)
+          : e.couplings;
+    omega_square   = e.upper + couplings;
     omega_elastic  = e.upper;
-    coupling_share = omega_square > 0. ? e.couplings / omega_square : 0.;
+    coupling_share = omega_square > 0. ? couplings / omega_square : 0.;
     // Without stiffness (a body at rest with nothing to resist) the step
     // is limited by the report interval alone.
     stable_step
@@ -184,6 +191,12 @@ namespace sulcus
       // again with a new estimate.
       if (k < n && has_couplings)
       {
+        if (contact_scaling())
+          leg.contact_mass
+            = std::max(leg.contact_mass,
+                       dynamics->limit_coupling(prm_.contact_mass_scaling
+                                                  * omega_elastic,
+                                                v));
         const double omega2 = omega_elastic + dynamics->coupling_bound();
         if (dt * std::sqrt(omega2) > 2. * prm_.safety_factor * step_scale)
         {
@@ -220,7 +233,7 @@ namespace sulcus
         << stable_step << ',' << std::sqrt(omega_square) << ',' << last_gap
         << ',' << coupling_share << ',' << kinetic << ',' << leg.state.energy
         << ',' << (leg.state.energy > 0. ? kinetic / leg.state.energy : 0.)
-        << ',' << cutbacks << '\n'
+        << ',' << cutbacks << ',' << leg.contact_mass << '\n'
         << std::flush;
   }
 
@@ -240,6 +253,10 @@ namespace sulcus
     unsigned int restarts = 0;
     for (;;)
     {
+      // Each leg starts from the unscaled mass: a node stays heavier only
+      // while a pair presses it.
+      if (contact_scaling())
+        dynamics->restore_mass();
       // Compressed cells are stiffer: a fold that forms raises ω_max
       // before the next estimate is due.
       if (estimated_at < 0.

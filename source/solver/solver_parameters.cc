@@ -212,11 +212,21 @@ namespace sulcus
     prm.declare_entry("Mass scaling size",
                       "0",
                       Patterns::Double(),
-                      "A cell whose shortest edge (reference) is below this "
-                      "length gets the density ρ (size/edge)², so that "
-                      "slivers of an imported mesh do not set the step for "
-                      "all; 0 is off. The added mass is reported; it slows "
-                      "only the motion of those cells.");
+                      "A cell whose own largest frequency (reference "
+                      "state, lumped mass) is above that of a cube of this "
+                      "edge gets the density ρ times their ratio squared, so "
+                      "that slivers and skewed cells of an imported mesh do "
+                      "not set the step for all; 0 is off. The added mass is "
+                      "reported; it slows only the motion of those cells.");
+    prm.declare_entry("Contact mass scaling",
+                      "0",
+                      Patterns::Double(),
+                      "Contact pairs may add at most this multiple of the "
+                      "elastic ω²_max to the step bound: the lumped masses of "
+                      "the surface nodes they press are raised to keep them "
+                      "there (their momentum kept), for as long as a reported "
+                      "step lasts; 0 is off, and the stiffest pair sets the "
+                      "step. The added mass is written to explicit.csv.");
     prm.declare_entry("Matrix-free force",
                       "true",
                       Patterns::Bool(),
@@ -236,15 +246,16 @@ namespace sulcus
   {
     prm.enter_subsection("Time integration");
     prm.enter_subsection("Explicit");
-    density            = prm.get_double("Density");
-    damping            = prm.get_double("Damping");
-    safety_factor      = prm.get_double("Safety factor");
-    report_interval    = prm.get_double("Report interval");
-    estimate_interval  = prm.get_double("Estimate interval");
-    lanczos_iterations = prm.get_integer("Lanczos iterations");
-    max_cutbacks       = prm.get_integer("Max cutbacks");
-    mass_scaling_size  = prm.get_double("Mass scaling size");
-    matrix_free_force  = prm.get_bool("Matrix-free force");
+    density              = prm.get_double("Density");
+    damping              = prm.get_double("Damping");
+    safety_factor        = prm.get_double("Safety factor");
+    report_interval      = prm.get_double("Report interval");
+    estimate_interval    = prm.get_double("Estimate interval");
+    lanczos_iterations   = prm.get_integer("Lanczos iterations");
+    max_cutbacks         = prm.get_integer("Max cutbacks");
+    mass_scaling_size    = prm.get_double("Mass scaling size");
+    contact_mass_scaling = prm.get_double("Contact mass scaling");
+    matrix_free_force    = prm.get_bool("Matrix-free force");
     prm.leave_subsection();
     prm.leave_subsection();
     const std::string at = "Time integration/Explicit/";
@@ -264,6 +275,9 @@ namespace sulcus
     if (!(mass_scaling_size >= 0.))
       throw InputError(at + "Mass scaling size",
                        "the mass scaling size must be >= 0");
+    if (!(contact_mass_scaling >= 0.))
+      throw InputError(at + "Contact mass scaling",
+                       "the contact mass scaling must be >= 0");
   }
 
 

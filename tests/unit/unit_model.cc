@@ -28,8 +28,14 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/geometry/scene.h>
@@ -40,6 +46,7 @@
 #include <sulcus/simulator/problem_parameters.h>
 #include <sulcus/simulator/simulator.h>
 #include <sulcus/solver/damped_dynamics.h>
+#include <sulcus/solver/element_frequency.h>
 
 #include <filesystem>
 #include <fstream>
@@ -743,6 +750,159 @@ end
   }
 
   /**
+   * The largest eigenvalue of M_L⁻¹ K for linear elasticity (shear
+   * modulus 1, bulk modulus @p bulk_ratio, unit density, row-sum lumped
+   * mass) on the whole of @p tria, built the way of the deal.II tutorials
+   * (vector extractor, symmetric gradients) and solved by LAPACK: the
+   * reference for ElementFrequency.
+   */
+  template <int dim>
+  double
+  exact_frequency(const Triangulation<dim> &tria, const double bulk_ratio)
+  {
+    const FESystem<dim> fe(FE_Q<dim>(1), dim);
+    DoFHandler<dim>     dofs(tria);
+    dofs.distribute_dofs(fe);
+    const unsigned int  n = dofs.n_dofs(), m = fe.n_dofs_per_cell();
+    const MappingQ<dim> mapping(1);
+    FEValues<dim>       values(mapping,
+                         fe,
+                         QGauss<dim>(2),
+                         update_values | update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector     u(0);
+    FullMatrix<double>                   K(n, n);
+    std::vector<double>                  mass(n, 0.);
+    std::vector<types::global_dof_index> index(m);
+    for (const auto &cell : dofs.active_cell_iterators())
+    {
+      values.reinit(cell);
+      cell->get_dof_indices(index);
+      for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+        for (unsigned int i = 0; i < m; ++i)
+        {
+          mass[index[i]] += values.shape_value(i, q) * values.JxW(q);
+          for (unsigned int j = 0; j < m; ++j)
+            K(index[i], index[j])
+              += ((bulk_ratio - 2. / 3.) * values[u].divergence(i, q)
+                    * values[u].divergence(j, q)
+                  + 2. * values[u].symmetric_gradient(i, q)
+                      * values[u].symmetric_gradient(j, q))
+                 * values.JxW(q);
+        }
+    }
+    LAPACKFullMatrix<double> A(n, n);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        A(i, j) = K(i, j) / std::sqrt(mass[i] * mass[j]);
+    Vector<double>     eigenvalues;
+    FullMatrix<double> eigenvectors;
+    A.compute_eigenvalues_symmetric(
+      -1., 1e12, 1e-12, eigenvalues, eigenvectors);
+    return *std::max_element(eigenvalues.begin(), eigenvalues.end());
+  }
+
+  /**
+   * ElementFrequency, which picks the cells that mass scaling makes
+   * heavier: on single cells (a square or cube, a sheared one, a flat
+   * one, a distorted one) its ω²_e against the exact eigenvalue, and on a
+   * mesh of distorted cells the element eigenvalue theorem it relies on,
+   * ω²_max of the assembled mesh <= the largest ω²_e. The equivalent size
+   * (edge of the cube of equal ω²) is what the log reports.
+   */
+  template <int dim>
+  void
+  check_element_frequency()
+  {
+    const double          bulk_ratio = 5.;
+    const FESystem<dim>   fe(FE_Q<dim>(1), dim);
+    const MappingQ<dim>   mapping(1);
+    ElementFrequency<dim> frequency(mapping, fe, QGauss<dim>(2), bulk_ratio);
+    const double          unit    = frequency.unit_cube_omega_square();
+    const auto            cell_of = [](const std::vector<Point<dim>> &v)
+    {
+      auto tria = std::make_unique<Triangulation<dim>>();
+      GridGenerator::general_cell(*tria, v);
+      return tria;
+    };
+    // The unit cell's vertices in deal.II order, then mapped.
+    std::vector<Point<dim>> cube;
+    for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_cell; ++v)
+      cube.push_back(GeometryInfo<dim>::unit_cell_vertex(v));
+    const auto mapped = [&](const auto &f)
+    {
+      std::vector<Point<dim>> v;
+      for (const auto &p : cube)
+        v.push_back(f(p));
+      return v;
+    };
+    const std::vector<std::pair<std::string, std::vector<Point<dim>>>> cells{
+      {"unit", cube},
+      {"edge 0.1",
+       mapped([](const Point<dim> &p) { return Point<dim>(0.1 * p); })},
+      {"sheared by 2",
+       mapped(
+         [](const Point<dim> &p)
+         {
+           Point<dim> q = p;
+           q[0] += 2. * p[1];
+           return q;
+         })},
+      {"flat 1:10",
+       mapped(
+         [](const Point<dim> &p)
+         {
+           Point<dim> q = p;
+           q[dim - 1] *= 0.1;
+           return q;
+         })},
+      {"distorted",
+       mapped(
+         [](const Point<dim> &p)
+         {
+           Point<dim> q = p;
+           for (unsigned int d = 0; d < dim; ++d)
+             q[d] += 0.3 * p[(d + 1) % dim] * p[d] - 0.2 * p[(d + 1) % dim];
+           return q;
+         })}};
+    deallog << dim << "D element frequency (Q1, K = 5 mu): unit cube omega^2 "
+            << unit << std::endl;
+    // The meshes outlive the FEValues inside frequency.
+    std::vector<std::unique_ptr<Triangulation<dim>>> meshes;
+    for (const auto &[name, vertices] : cells)
+    {
+      const auto  &tria  = meshes.emplace_back(cell_of(vertices));
+      const double mine  = frequency.omega_square(tria->begin_active());
+      const double exact = exact_frequency(*tria, bulk_ratio);
+      deallog << "  " << name << ": within 1e-3 of the exact eigenvalue: "
+              << (std::abs(mine / exact - 1.) < 1e-3 ? "yes" : "NO")
+              << "; acts like a cube of " << std::sqrt(unit / mine)
+              << std::endl;
+    }
+    Triangulation<dim> &mesh
+      = *meshes.emplace_back(std::make_unique<Triangulation<dim>>());
+    GridGenerator::subdivided_hyper_cube(mesh, 3);
+    GridTools::transform(
+      [](const Point<dim> &p)
+      {
+        Point<dim> q = p;
+        for (unsigned int d = 0; d < dim; ++d)
+          q[d] += 0.15 * std::sin(3. * p[(d + 1) % dim] + d);
+        return q;
+      },
+      mesh);
+    double largest = 0.;
+    for (const auto &cell : mesh.active_cell_iterators())
+      largest = std::max(largest, frequency.omega_square(cell));
+    const double assembled = exact_frequency(mesh, bulk_ratio);
+    deallog << "  a distorted mesh of " << mesh.n_active_cells()
+            << " cells: assembled omega^2_max <= largest cell's: "
+            << (assembled <= largest * (1. + 1e-12) ? "yes" : "NO")
+            << " (ratio " << assembled / largest << ")" << std::endl;
+  }
+
+
+
+  /**
    * The residual, energy and min J of a residual-only pass at a random
    * state, matrix-free and through FEValues.
    */
@@ -829,6 +989,8 @@ main(int argc, char **argv)
   check_prestrain();
   check_stages();
   check_stable_step();
+  check_element_frequency<2>();
+  check_element_frequency<3>();
   for (const auto &[onset, barrier] :
        std::vector<std::pair<std::string, std::string>>{{"0", "0"},
                                                         {"0", "0.5"},

@@ -184,6 +184,10 @@ namespace sulcus
     double
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
 
+    /** Term::raise_mass() of every term (local to each rank). */
+    void
+    raise_mass(TrilinosWrappers::MPI::Vector &mass, double omega_square) const;
+
     /** Energy dissipated by the terms so far. */
     double
     dissipated_energy() const;

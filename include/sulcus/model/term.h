@@ -276,6 +276,16 @@ namespace sulcus
     virtual double
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
 
+    /**
+     * Raise owned entries of the lumped mass @p mass so that
+     * frequency_bound(mass) is at most @p omega_square: the contact mass
+     * scaling of an explicit run, where a few light surface nodes pressed
+     * by a stiff penalty would otherwise set the step for the whole body.
+     * Nothing (the default) for terms without couplings.
+     */
+    virtual void
+    raise_mass(TrilinosWrappers::MPI::Vector &mass, double omega_square) const;
+
     /** Energy the term has dissipated so far (0 for conservative terms). */
     virtual double
     dissipated_energy() const;

@@ -74,12 +74,19 @@ namespace sulcus
       double scaled_cells = 0.;
       /** Added mass over the mass without scaling. */
       double added_mass = 0.;
+      /**
+       * The edge of the cube whose own frequency is that of the stiffest
+       * cell (before scaling): what a scaling size has to exceed to act.
+       */
+      double stiffest_size = 0.;
     };
 
     /**
-     * The mesh changed (or the density): mass, masks and scratch. Cells
-     * narrower than @p scaling_size (0: none) get the density
-     * ρ (scaling_size / shortest edge)².
+     * The mesh changed (or the density): mass, masks and scratch. A cell
+     * whose own largest frequency ω_e (ElementFrequency) is above that of
+     * a cube of edge @p scaling_size (0: none) of the same material gets
+     * the density ρ (ω_e / ω_cube)², which brings its own limit to the
+     * cube's.
      */
     MassScaling
     reinit(double density, double scaling_size = 0.);
@@ -112,9 +119,9 @@ namespace sulcus
 
     /**
      * ω²_max at (@p u, @p t) by @p iterations Lanczos steps from a fixed
-     * pseudo-random start (a function of the global DoF index, so that
-     * the estimate does not depend on the partition). Leaves residual()
-     * at @p u.
+     * pseudo-random start (a function of each DoF's support point and
+     * component, so that the estimate does not depend on the partition). Leaves
+     * residual() at @p u.
      */
     FrequencyEstimate
     estimate_frequency(const TrilinosWrappers::MPI::Vector &u,
@@ -124,6 +131,24 @@ namespace sulcus
     /** Model::frequency_bound() for this lumped mass (collective). */
     double
     coupling_bound() const;
+
+    /**
+     * Contact mass scaling: raise the lumped masses of the surface nodes
+     * that contact pairs press (Model::raise_mass()) so that
+     * coupling_bound() is at most @p omega_square. Where a mass grows, @p v
+     * keeps its momentum (the kinetic energy falls: nothing is injected).
+     * Returns the mass added since reinit() over the whole mass
+     * (collective).
+     */
+    double
+    limit_coupling(double omega_square, TrilinosWrappers::MPI::Vector &v);
+
+    /**
+     * The masses of reinit() again; the velocity is kept, so the kinetic
+     * energy of the nodes that were heavier falls.
+     */
+    void
+    restore_mass();
 
   private:
     /** @p result = M^-1/2 K M^-1/2 @p w at the last evaluated state. */
@@ -135,8 +160,23 @@ namespace sulcus
     Model<dim>                &model;
     TimerOutput               &timer;
     bool                       has_contact;
-    /** ρ M_L, and 1 / (ρ M_L) on the free DoFs (0 where constrained). */
+    /** 1 / mass and 1 / √mass on the free DoFs (0 where constrained). */
+    void
+    update_inverse_mass();
+
+    /** The Lanczos start of every owned DoF, from its support point. */
+    void
+    set_lanczos_start();
+
+    /**
+     * ρ M_L (with contact mass scaling, raised at pressed nodes; base_mass
+     * is that of reinit()), and 1 / (ρ M_L) on the free DoFs (0 where
+     * constrained).
+     */
     TrilinosWrappers::MPI::Vector mass;
+    TrilinosWrappers::MPI::Vector base_mass;
+    /** Per owned DoF: the start vector of estimate_frequency(). */
+    std::vector<double>           lanczos_start;
     TrilinosWrappers::MPI::Vector inverse_mass;
     TrilinosWrappers::MPI::Vector inverse_sqrt_mass;
     TrilinosWrappers::MPI::Vector force;

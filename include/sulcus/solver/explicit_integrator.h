@@ -86,6 +86,8 @@ namespace sulcus
       double       stiffened = 0.;
       Assembly     state;
       unsigned int steps = 0;
+      /** Largest mass added by contact mass scaling, over the mass. */
+      double contact_mass = 0.;
     };
 
     /** Leapfrog from @p t0 to @p t1 in equal steps of the current scale. */
@@ -121,6 +123,12 @@ namespace sulcus
     double coupling_share = 0.;
     /** Whether a term may add couplings between estimates (contact). */
     bool has_couplings = false;
+    /** Whether contact mass scaling is on (and there is contact). */
+    bool
+    contact_scaling() const
+    {
+      return has_couplings && prm_.contact_mass_scaling > 0.;
+    }
     /** min det F of the last accepted state and at the last estimate. */
     double last_min_J      = 1.;
     double estimated_min_J = 1.;

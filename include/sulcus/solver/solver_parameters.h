@@ -105,11 +105,16 @@ namespace sulcus
     /** Consecutive cut-backs of a reported step before the run stops. */
     unsigned int max_cutbacks = 6;
     /**
-     * Mass scaling: a cell narrower than this (shortest edge, reference)
-     * gets the density ρ (size / edge)², so that no cell limits the step
-     * below what a cell of this size would; 0 is off.
+     * Mass scaling: a cell whose own largest frequency is above that of a
+     * cube of this edge gets the density ρ (ω_e / ω_cube)², so that no
+     * cell limits the step below what such a cube would; 0 is off.
      */
     double mass_scaling_size = 0.;
+    /**
+     * Contact mass scaling: the largest ω² contact pairs may add, over the
+     * elastic ω²_max; the pressed nodes are made heavier (0: off).
+     */
+    double contact_mass_scaling = 0.;
     /** The internal force by MatrixFree (Model::use_matrix_free()). */
     bool matrix_free_force = true;
   };

@@ -437,17 +437,21 @@ namespace sulcus
 
 
   template <int dim>
-  double
-  ContactTerm<dim>::frequency_bound(
-    const TrilinosWrappers::MPI::Vector &mass) const
+  template <typename Spring>
+  void
+  ContactTerm<dim>::for_each_spring(const TrilinosWrappers::MPI::Vector &mass,
+                                    const Spring &spring) const
   {
     const double h     = access->growth.current_thickness();
     const double K     = access->profile.bulk_modulus(0., h);
-    double       bound = 0.;
+    const auto   owned = [&](const unsigned int v)
+    {
+      const auto dof = surface.dof(v, 0);
+      return mass.in_local_range(dof) && mass(dof) > 0.;
+    };
     for (unsigned int i = 0; i < slaves.size(); ++i)
     {
-      const unsigned int s   = slaves[i];
-      const auto         dof = surface.dof(s, 0);
+      const unsigned int s = slaves[i];
       // Candidates listed at the proximity include faces near a graded or
       // curved surface's own second ring, which never push: only a slave
       // with a candidate within reach counts (the explicit integrator asks
@@ -471,8 +475,7 @@ namespace sulcus
         = plane
           && std::abs(surface.position(s)[plane->axis] - plane->position)
                < proximity * surface.spacing(s);
-      if ((!near && !on_plane) || !mass.in_local_range(dof)
-          || !(mass(dof) > 0.))
+      if ((!near && !on_plane) || !owned(s))
         continue;
       // The barrier stiffens a pair as its gap closes: the gap of the last
       // assembly (the integrator assembles before it asks).
@@ -482,15 +485,13 @@ namespace sulcus
           * (1.
              + internal::contact::barrier_stiffness(delta - penetration[i],
                                                     barrier * delta));
-      bound = std::max(bound, (near ? 2. : 1.) * kA / mass(dof));
+      spring(s, (near ? 2. : 1.) * kA);
     }
     // Two edges pressed by the guard, with the mass of the owned end.
     for (unsigned int i = 0; i < std::min(edge_gaps.size(), edges.size()); ++i)
     {
       const auto [a, b] = edges[i];
-      const auto dof    = surface.dof(a, 0);
-      if (!std::isfinite(edge_gaps[i]) || !mass.in_local_range(dof)
-          || !(mass(dof) > 0.))
+      if (!std::isfinite(edge_gaps[i]) || !owned(a))
         continue;
       const double spacing = std::min(surface.spacing(a), surface.spacing(b));
       const double guard   = edge_guard * skin * spacing;
@@ -499,9 +500,46 @@ namespace sulcus
           * (1.
              + internal::contact::barrier_stiffness(edge_gaps[i],
                                                     barrier * guard));
-      bound = std::max(bound, 2. * kA / mass(dof));
+      spring(a, 2. * kA);
     }
+  }
+
+
+
+  template <int dim>
+  double
+  ContactTerm<dim>::frequency_bound(
+    const TrilinosWrappers::MPI::Vector &mass) const
+  {
+    double bound = 0.;
+    for_each_spring(mass,
+                    [&](const unsigned int v, const double stiffness) {
+                      bound
+                        = std::max(bound, stiffness / mass(surface.dof(v, 0)));
+                    });
     return bound;
+  }
+
+
+
+  template <int dim>
+  void
+  ContactTerm<dim>::raise_mass(TrilinosWrappers::MPI::Vector &mass,
+                               const double omega_square) const
+  {
+    // Written through the local range: no compress, so that ranks
+    // without springs need not take part.
+    const auto first = mass.local_range().first;
+    for_each_spring(mass,
+                    [&](const unsigned int v, const double stiffness)
+                    {
+                      const double needed = stiffness / omega_square;
+                      for (unsigned int c = 0; c < dim; ++c)
+                      {
+                        double &m = mass.begin()[surface.dof(v, c) - first];
+                        m         = std::max(m, needed);
+                      }
+                    });
   }
 
 

@@ -118,6 +118,11 @@ namespace sulcus
     double
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const override;
 
+    /** The slaves' and guarded edges' masses raised to their springs. */
+    void
+    raise_mass(TrilinosWrappers::MPI::Vector &mass,
+               double                         omega_square) const override;
+
     std::vector<std::pair<std::string, double>>
     statistics() const override;
 
@@ -148,6 +153,19 @@ namespace sulcus
     /** Give the surface the lengths of carried_law (after every reinit()). */
     void
     apply_carried_law();
+
+    /**
+     * @p spring(v, k) for every owned surface vertex v that a pair may
+     * press with the spring k before the next estimate: the slaves with a
+     * candidate within reach (2 k A_s against a wall as heavy as the
+     * slave, k A_s against the rigid plane), each stiffened by the
+     * barrier at its last gap, and the owned end of each guarded edge
+     * (2 k a²). The springs of frequency_bound() and raise_mass().
+     */
+    template <typename Spring>
+    void
+    for_each_spring(const TrilinosWrappers::MPI::Vector &mass,
+                    const Spring                        &spring) const;
 
     /**
      * Where the penalty starts, over a: the skin and half the onset width
