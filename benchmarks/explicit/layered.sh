@@ -1,0 +1,103 @@
+#!/bin/sh
+# The explicit ellipsoid on a cortex-resolving mesh: the surface of the
+# ellipsoid of ellipsoid_3d_explicit.prm (semi-axes 1, 0.8, 0.6, h = 0.1 -
+# 0.05 t, rate 1.9, contact on) sampled by `sulcus-morph sample ellipsoid
+# --level 5` and imported with three cortex layers of 0.033 to a depth of
+# 0.1 under a surface of SURFACE (tetrahedron edge; each surface triangle
+# becomes three quadrilaterals), run on 2 ranks to t = END without mass
+# scaling and with `Mass scaling size` = each of SIZES. Writes
+# layered.csv: per run and reported step (0.01 of t) the leapfrog steps,
+# stable step, share of ω² from contact, GI, min J, penetration and the
+# wall time since the start, and layered_summary.csv: per run cells, the
+# share of cells scaled, added mass, the mesh time, the time stepping
+# time, leapfrog steps and cut-backs. doc/benchmarks.md reads them.
+#
+#   benchmarks/explicit/layered.sh [BUILD_DIR] [END] [SIZES] [SURFACE]
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-$(cd "$here/../.." && pwd)/build}
+end=${2:-0.25}
+sizes=${3:-"0.02"}
+surface=${4:-0.08}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+"$build/sulcus-morph" sample ellipsoid --level 5 --out "$work/ellipsoid.off" > /dev/null
+echo "mass_scaling_size,t,leapfrog_steps,stable_step,coupling_share,gyrification_index,min_J,max_relative_penetration,wall_s" \
+  > "$here/layered.csv"
+echo "mass_scaling_size,surface_cell_size,cells,scaled_cells,added_mass,stiffest_size,mesh_s,stepping_s,leapfrog_steps,cutbacks" \
+  > "$here/layered_summary.csv"
+for a in 0 $sizes; do
+  cat > "$work/case.prm" <<PRM
+set Dimension = 3
+subsection Scene
+  set Type = mesh
+  subsection Mesh
+    set File               = $work/ellipsoid.off
+    set Surface cell size  = $surface
+    set Interior cell size = 0.3
+    set Fine band depth    = 0
+    set Size grading       = 2
+    subsection Cortex layers
+      set Enable           = true
+      set Number of layers = 3
+      set Depth            = 0.1
+    end
+  end
+end
+subsection Mesh refinement
+  set Global refinements = 0
+  set Cortex refinements = 0
+end
+subsection Cortex
+  set Thickness = 0.1 - 0.05*t
+end
+subsection Growth
+  set Schedule                = rate
+  set Gray matter growth rate = 1.9
+end
+subsection Time integration
+  set Method   = explicit
+  set End time = $end
+  subsection Explicit
+    set Density           = 0.01
+    set Damping           = 10
+    set Mass scaling size = $a
+  end
+end
+subsection Output
+  set Interval       = 0
+  set Write solution = false
+  set Write surface  = false
+end
+subsection Contact
+  set Penalty factor = 100
+end
+PRM
+  rm -rf "$work/out"
+  mpirun -np 2 "$build/sulcus" --output-dir "$work/out" "$work/case.prm" \
+    > "$work/log" 2>&1
+  # The wall time of each reported step from the log's elapsed column.
+  awk -v a="$a" '
+    /^step / { for (i = 1; i <= NF; ++i) if ($i ~ /^[0-9]+:[0-9][0-9]:[0-9][0-9]$/) {
+                 split($i, h, ":"); w[++n] = h[1] * 3600 + h[2] * 60 + h[3]; break } }
+    END { for (i = 1; i <= n; ++i) print w[i] }' "$work/log" > "$work/wall"
+  awk -F, -v a="$a" -v wall="$work/wall" '
+    FILENAME == ARGV[1] && FNR == 1 { for (i = 1; i <= NF; ++i) e[$i] = i; next }
+    FILENAME == ARGV[1] { steps[FNR - 1] = $e["steps"]; dt[FNR - 1] = $e["stable_step"]; cs[FNR - 1] = $e["coupling_share"]; next }
+    FNR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    $c["t"] + 0 > 0 { k++; getline w < wall
+      print a "," $c["t"] "," steps[k] "," dt[k] "," cs[k] "," $c["gyrification_index"] "," \
+            $c["min_J"] "," $c["max_relative_penetration"] "," w }' \
+    "$work/out/explicit.csv" "$work/out/statistics.csv" >> "$here/layered.csv"
+  cells=$(sed -n 's/^sulcus: mesh of \([0-9]*\) cells.*/\1/p; s/^sulcus: 3D, Q1, \([0-9]*\) cells.*/\1/p' "$work/log" | head -1)
+  scaled=$(sed -n 's/.*raises the density of \([0-9.e+-]*\) % of the cells.*/\1/p' "$work/log" | head -1)
+  added=$(sed -n 's/.* and adds \([0-9.e+-]*\) % to the mass.*/\1/p' "$work/log" | head -1)
+  stiffest=$(sed -n 's/.*acts like a cube of \([0-9.e+-]*\)).*/\1/p' "$work/log" | head -1)
+  mesh=$(awk '/^\| mesh / { gsub(/s/, "", $6); print $6 }' "$work/log")
+  total=$(awk '/Total wallclock/ { gsub(/s/, "", $9); print $9 }' "$work/log")
+  steps=$(awk -F, 'NR > 1 { n += $2; c += $11 } END { print n "," c }' "$work/out/explicit.csv")
+  echo "$a,$surface,$cells,${scaled:-0},${added:-0},${stiffest:-},$mesh,$(awk -v t="$total" -v m="$mesh" 'BEGIN { printf "%.1f", t - m }'),$steps" \
+    | tee -a "$here/layered_summary.csv"
+done
