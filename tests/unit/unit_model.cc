@@ -23,7 +23,11 @@
 //     step stay bounded while twice that step blows up;
 //  8. the matrix-free residual (MatrixFreeForce, the explicit runs' force)
 //     equals the FEValues one up to round-off, on meshes with hanging
-//     nodes, with and without a pre-strain, in 2D and 3D, Q1 and Q2.
+//     nodes, with and without a pre-strain, in 2D and 3D, Q1 and Q2;
+//  9. the element frequency that picks the cells mass scaling makes
+//     heavier, against LAPACK and the element eigenvalue theorem;
+// 10. the contact barrier's hand-written stiffness β'' (which bounds the
+//     explicit step) against Sacado's second derivative of its potential.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -59,6 +63,10 @@
 #include <utility>
 #include <vector>
 
+#include <Sacado.hpp>
+
+// The contact law is internal to the contact term: checked here white-box.
+#include "../../source/model/terms/contact_geometry.h"
 #include "../tests.h"
 
 using namespace dealii;
@@ -903,6 +911,47 @@ end
 
 
   /**
+   * The barrier's stiffness β''(φ) that the explicit step bound uses is
+   * written by hand; Sacado differentiates the potential β(φ) twice. Also
+   * the law's C² junction at φ = b (β, β', β'' vanish there) and its
+   * growth towards contact.
+   */
+  void
+  check_barrier_stiffness()
+  {
+    namespace contact    = sulcus::internal::contact;
+    using AD1            = Sacado::Fad::SFad<double, 1>;
+    using AD2            = Sacado::Fad::SFad<AD1, 1>;
+    const double b       = 0.05;
+    double       largest = 0.;
+    for (const double x : {0.001, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99})
+    {
+      const AD2    phi(1, 0, AD1(1, 0, x * b));
+      const AD2    beta = contact::barrier_potential<AD2>(phi, b);
+      const double ad   = beta.dx(0).dx(0);
+      const double mine = contact::barrier_stiffness(x * b, b);
+      largest           = std::max(largest, std::abs(mine / ad - 1.));
+    }
+    const AD2 end(1, 0, AD1(1, 0, b * (1. - 1e-6)));
+    const AD2 near_end = contact::barrier_potential<AD2>(end, b);
+    deallog << "barrier: hand-written beta'' against Sacado at 8 gaps from "
+               "0.001 b to 0.99 b, relative error < 1e-12: "
+            << (largest < 1e-12 ? "yes" : "NO")
+            << "; at (1 - 1e-6) b (they vanish as (1 - phi/b)^3, ^2, ^1) "
+               "|beta| < 1e-10, |beta'| < 1e-10, |beta''| < 1e-5: "
+            << (std::abs(near_end.val().val()) < 1e-10
+                    && std::abs(near_end.dx(0).val()) < 1e-10
+                    && std::abs(near_end.dx(0).dx(0)) < 1e-5
+                  ? "yes"
+                  : "NO")
+            << "; beta'' at 0.01 b and 0.1 b: "
+            << contact::barrier_stiffness(0.01 * b, b) << ", "
+            << contact::barrier_stiffness(0.1 * b, b) << std::endl;
+  }
+
+
+
+  /**
    * The residual, energy and min J of a residual-only pass at a random
    * state, matrix-free and through FEValues.
    */
@@ -991,6 +1040,7 @@ main(int argc, char **argv)
   check_stable_step();
   check_element_frequency<2>();
   check_element_frequency<3>();
+  check_barrier_stiffness();
   for (const auto &[onset, barrier] :
        std::vector<std::pair<std::string, std::string>>{{"0", "0"},
                                                         {"0", "0.5"},
