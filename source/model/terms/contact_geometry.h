@@ -14,7 +14,7 @@ namespace sulcus
 {
   using namespace dealii;
 
-  /** The geometry of the contact pairs (only this file uses it). */
+  /** The geometry of the contact pairs (the contact term and its unit test). */
   namespace internal::contact
   {
     /** Unknowns of a pair: the slave vertex, then the face's vertices. */
