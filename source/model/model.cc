@@ -503,12 +503,14 @@ namespace sulcus
 
 
   template <int dim>
-  void
+  double
   Model<dim>::raise_mass(TrilinosWrappers::MPI::Vector &mass,
                          const double                   omega_square) const
   {
+    double bound = 0.;
     for (const auto &term : term_list)
-      term->raise_mass(mass, omega_square);
+      bound = std::max(bound, term->raise_mass(mass, omega_square));
+    return Utilities::MPI::max(bound, disc->comm);
   }
 
 

@@ -188,9 +188,10 @@ namespace sulcus
 
 
   template <int dim>
-  void
+  double
   Term<dim>::raise_mass(TrilinosWrappers::MPI::Vector &, const double) const
   {
+    return 0.;
   }
 
 

@@ -131,7 +131,8 @@ namespace sulcus
     stiffest = Utilities::MPI::max(stiffest, disc.comm);
     if (stiffest > 0.)
       result.stiffest_size = scaling_size * std::sqrt(limit / stiffest);
-    base_mass = mass;
+    base_mass  = mass;
+    total_mass = base_mass.l1_norm();
     update_inverse_mass();
     set_lanczos_start();
     return result;
@@ -199,22 +200,28 @@ namespace sulcus
 
 
   template <int dim>
-  double
+  typename DampedDynamics<dim>::CouplingLimit
   DampedDynamics<dim>::limit_coupling(const double omega_square,
                                       TrilinosWrappers::MPI::Vector &v)
   {
     scratch = mass;
-    model.raise_mass(mass, omega_square);
-    bool changed = false;
+    CouplingLimit result;
+    result.bound   = model.raise_mass(mass, omega_square);
+    bool   changed = false;
+    double added   = 0.;
     for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+    {
       if (mass.begin()[k] > scratch.begin()[k])
       {
         v.begin()[k] *= scratch.begin()[k] / mass.begin()[k];
         changed = true;
       }
+      added += mass.begin()[k] - base_mass.begin()[k];
+    }
     if (changed)
       update_inverse_mass();
-    return mass.mean_value() / base_mass.mean_value() - 1.;
+    result.added_mass = Utilities::MPI::sum(added, disc.comm) / total_mass;
+    return result;
   }
 
 

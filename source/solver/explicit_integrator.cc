@@ -191,13 +191,18 @@ namespace sulcus
       // again with a new estimate.
       if (k < n && has_couplings)
       {
+        double couplings = 0.;
         if (contact_scaling())
-          leg.contact_mass
-            = std::max(leg.contact_mass,
-                       dynamics->limit_coupling(prm_.contact_mass_scaling
-                                                  * omega_elastic,
-                                                v));
-        const double omega2 = omega_elastic + dynamics->coupling_bound();
+        {
+          const auto limit = dynamics->limit_coupling(prm_.contact_mass_scaling
+                                                        * omega_elastic,
+                                                      v);
+          leg.contact_mass = std::max(leg.contact_mass, limit.added_mass);
+          couplings        = limit.bound;
+        }
+        else
+          couplings = dynamics->coupling_bound();
+        const double omega2 = omega_elastic + couplings;
         if (dt * std::sqrt(omega2) > 2. * prm_.safety_factor * step_scale)
         {
           leg.stiffened = omega2;

@@ -184,8 +184,11 @@ namespace sulcus
     double
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
 
-    /** Term::raise_mass() of every term (local to each rank). */
-    void
+    /**
+     * Term::raise_mass() of every term: the largest bound that remains,
+     * over the terms and all ranks (collective).
+     */
+    double
     raise_mass(TrilinosWrappers::MPI::Vector &mass, double omega_square) const;
 
     /** Energy dissipated by the terms so far. */

@@ -278,12 +278,14 @@ namespace sulcus
 
     /**
      * Raise owned entries of the lumped mass @p mass so that
-     * frequency_bound(mass) is at most @p omega_square: the contact mass
-     * scaling of an explicit run, where a few light surface nodes pressed
-     * by a stiff penalty would otherwise set the step for the whole body.
-     * Nothing (the default) for terms without couplings.
+     * frequency_bound(mass) is at most @p omega_square, and return that
+     * bound for the raised mass (local, as frequency_bound(); one pass over
+     * the couplings for both): the contact mass scaling of an explicit run,
+     * where a few light surface nodes pressed by a stiff penalty would
+     * otherwise set the step for the whole body. The default, for terms
+     * without couplings, raises nothing and returns 0.
      */
-    virtual void
+    virtual double
     raise_mass(TrilinosWrappers::MPI::Vector &mass, double omega_square) const;
 
     /** Energy the term has dissipated so far (0 for conservative terms). */

@@ -132,15 +132,23 @@ namespace sulcus
     double
     coupling_bound() const;
 
+    /** What limit_coupling() left. */
+    struct CouplingLimit
+    {
+      /** coupling_bound() of the raised mass: at most the limit. */
+      double bound = 0.;
+      /** The mass added since reinit(), over the whole mass. */
+      double added_mass = 0.;
+    };
+
     /**
      * Contact mass scaling: raise the lumped masses of the surface nodes
      * that contact pairs press (Model::raise_mass()) so that
      * coupling_bound() is at most @p omega_square. Where a mass grows, @p v
      * keeps its momentum (the kinetic energy falls: nothing is injected).
-     * Returns the mass added since reinit() over the whole mass
-     * (collective).
+     * Collective; one pass over the couplings also gives the bound.
      */
-    double
+    CouplingLimit
     limit_coupling(double omega_square, TrilinosWrappers::MPI::Vector &v);
 
     /**
@@ -175,6 +183,8 @@ namespace sulcus
      */
     TrilinosWrappers::MPI::Vector mass;
     TrilinosWrappers::MPI::Vector base_mass;
+    /** The sum of base_mass over all DoFs. */
+    double total_mass = 0.;
     /** Per owned DoF: the start vector of estimate_frequency(). */
     std::vector<double>           lanczos_start;
     TrilinosWrappers::MPI::Vector inverse_mass;

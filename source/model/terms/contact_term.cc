@@ -523,16 +523,18 @@ namespace sulcus
 
 
   template <int dim>
-  void
+  double
   ContactTerm<dim>::raise_mass(TrilinosWrappers::MPI::Vector &mass,
                                const double omega_square) const
   {
     // Written through the local range: no compress, so that ranks
     // without springs need not take part.
     const auto first = mass.local_range().first;
+    std::vector<std::pair<unsigned int, double>> springs;
     for_each_spring(mass,
                     [&](const unsigned int v, const double stiffness)
                     {
+                      springs.emplace_back(v, stiffness);
                       const double needed = stiffness / omega_square;
                       for (unsigned int c = 0; c < dim; ++c)
                       {
@@ -540,6 +542,12 @@ namespace sulcus
                         m         = std::max(m, needed);
                       }
                     });
+    // The bound of the raised mass, as frequency_bound() would find it
+    // (a vertex with several springs is raised to the largest).
+    double bound = 0.;
+    for (const auto &[v, stiffness] : springs)
+      bound = std::max(bound, stiffness / mass(surface.dof(v, 0)));
+    return bound;
   }
 
 

@@ -119,7 +119,7 @@ namespace sulcus
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const override;
 
     /** The slaves' and guarded edges' masses raised to their springs. */
-    void
+    double
     raise_mass(TrilinosWrappers::MPI::Vector &mass,
                double                         omega_square) const override;
 
