@@ -152,7 +152,8 @@ namespace sulcus
   Model<dim>::assemble(const TrilinosWrappers::MPI::Vector &u,
                        TrilinosWrappers::MPI::Vector       &residual,
                        TrilinosWrappers::SparseMatrix      *tangent,
-                       TrilinosWrappers::MPI::Vector       *unconstrained)
+                       TrilinosWrappers::MPI::Vector       *unconstrained,
+                       const TermSet                        terms)
   {
     TimerOutput::Scope scope(timer,
                              tangent != nullptr ? "assemble tangent"
@@ -272,11 +273,12 @@ namespace sulcus
       // of the contact search and pairs in a step can be read off.
       TimerOutput::Scope global_scope(timer, "global terms (contact)");
       for (unsigned int k = 0; k < term_list.size(); ++k)
-        result.crossed = !term_list[k]->assemble_global(ghosted,
-                                                        tangent != nullptr,
-                                                        add,
-                                                        energies[k])
-                         || result.crossed;
+        if (terms == TermSet::all || !term_list[k]->bounds_its_frequency())
+          result.crossed = !term_list[k]->assemble_global(ghosted,
+                                                          tangent != nullptr,
+                                                          add,
+                                                          energies[k])
+                           || result.crossed;
     }
     if (tangent != nullptr)
       tangent->compress(VectorOperation::add);

@@ -188,6 +188,15 @@ namespace sulcus
 
 
   template <int dim>
+  bool
+  Term<dim>::bounds_its_frequency() const
+  {
+    return false;
+  }
+
+
+
+  template <int dim>
   double
   Term<dim>::raise_mass(TrilinosWrappers::MPI::Vector &, const double) const
   {

@@ -76,7 +76,18 @@ namespace sulcus
       , model(model)
       , timer(timer)
       , has_contact(model.has_term("self-contact"))
+      , spectral_terms(TermSet::all)
   {
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::estimate_without_contact(const bool without)
+  {
+    spectral_terms
+      = without && has_contact ? TermSet::without_bounded : TermSet::all;
   }
 
 
@@ -92,8 +103,26 @@ namespace sulcus
                     &force,
                     &base_state,
                     &base_force,
+                    &spectral_force,
                     &scratch})
       disc.reinit_owned(*v);
+    mass_density             = density;
+    mass_scaling_size        = scaling_size;
+    const MassScaling result = assemble_mass(nullptr);
+    base_mass                = mass;
+    total_mass               = base_mass.l1_norm();
+    update_inverse_mass();
+    set_lanczos_start();
+    return result;
+  }
+
+
+
+  template <int dim>
+  typename DampedDynamics<dim>::MassScaling
+  DampedDynamics<dim>::assemble_mass(
+    const TrilinosWrappers::MPI::Vector *displacement)
+  {
     // Per cell: the density and, for the report, the volumes with and
     // without scaling.
     double                scaled = 0., volume = 0., scaled_volume = 0.;
@@ -104,22 +133,31 @@ namespace sulcus
                                     model.profile().bulk_ratio);
     // A cube of edge a has ω² = ω²_unit / a²: a cell above that is made
     // heavier by the ratio, so that its own limit is the cube's.
-    const double limit = scaling_size > 0. ? frequency.unit_cube_omega_square()
-                                               / (scaling_size * scaling_size)
-                                           : 0.;
+    const double   limit = mass_scaling_size > 0.
+                             ? frequency.unit_cube_omega_square()
+                               / (mass_scaling_size * mass_scaling_size)
+                             : 0.;
+    Vector<double> local;
     model.assemble_lumped_mass(
       mass,
       [&](const typename DoFHandler<dim>::active_cell_iterator &cell)
       {
-        const double omega_square
-          = limit > 0. ? frequency.omega_square(cell) : 0.;
+        double omega_square = 0.;
+        if (limit > 0. && displacement != nullptr)
+        {
+          local.reinit(cell->get_fe().n_dofs_per_cell());
+          cell->get_dof_values(*displacement, local);
+          omega_square = frequency.omega_square(cell, local);
+        }
+        else if (limit > 0.)
+          omega_square = frequency.omega_square(cell);
         const double factor  = omega_square > limit ? omega_square / limit : 1.;
         stiffest             = std::max(stiffest, omega_square);
         const double measure = cell->measure();
         scaled += factor > 1. ? 1. : 0.;
         volume += measure;
         scaled_volume += factor * measure;
-        return density * factor;
+        return mass_density * factor;
       });
     MassScaling  result;
     const double cells = Utilities::MPI::sum(
@@ -130,11 +168,41 @@ namespace sulcus
                         - 1.;
     stiffest = Utilities::MPI::max(stiffest, disc.comm);
     if (stiffest > 0.)
-      result.stiffest_size = scaling_size * std::sqrt(limit / stiffest);
-    base_mass  = mass;
-    total_mass = base_mass.l1_norm();
+      result.stiffest_size = mass_scaling_size * std::sqrt(limit / stiffest);
+    return result;
+  }
+
+
+
+  template <int dim>
+  typename DampedDynamics<dim>::MassScaling
+  DampedDynamics<dim>::follow_deformation(
+    const TrilinosWrappers::MPI::Vector &u,
+    TrilinosWrappers::MPI::Vector       *v)
+  {
+    TimerOutput::Scope            scope(timer, "mass scaling");
+    TrilinosWrappers::MPI::Vector ghosted;
+    disc.reinit_ghosted(ghosted);
+    ghosted            = u;
+    scratch            = mass;
+    MassScaling result = assemble_mass(&ghosted);
+    // A node made heavier keeps its momentum, a lighter one its velocity:
+    // either way the kinetic energy does not grow. Whether the spectrum
+    // may have risen is a matter of the masses without the contact mass
+    // scaling, which each reported step applies afresh.
+    double lightest = 1.;
+    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+    {
+      const double before = scratch.begin()[k], after = mass.begin()[k];
+      if (v != nullptr && after > before)
+        v->begin()[k] *= before / after;
+      if (base_mass.begin()[k] > 0.)
+        lightest = std::min(lightest, after / base_mass.begin()[k]);
+    }
+    result.lightest = Utilities::MPI::min(lightest, disc.comm);
+    base_mass       = mass;
+    total_mass      = base_mass.l1_norm();
     update_inverse_mass();
-    set_lanczos_start();
     return result;
   }
 
@@ -322,12 +390,14 @@ namespace sulcus
       TrilinosWrappers::MPI::Vector perturbed = base_state;
       perturbed.add(epsilon, y);
       disc.constraints.distribute(perturbed);
-      if (model.assemble(perturbed, force, nullptr).valid || attempt == 8)
+      if (model.assemble(perturbed, force, nullptr, nullptr, spectral_terms)
+            .valid
+          || attempt == 8)
         break;
       epsilon /= 16.;
     }
     result = force;
-    result.add(-1., base_force);
+    result.add(-1., spectral_force);
     result /= epsilon;
     result.scale(inverse_sqrt_mass);
   }
@@ -346,6 +416,10 @@ namespace sulcus
     // Only the estimate needs the state it differentiates at: copied here,
     // not at every step.
     base_state = u;
+    if (spectral_terms == TermSet::all)
+      spectral_force = base_force;
+    else
+      model.assemble(u, spectral_force, nullptr, nullptr, spectral_terms);
     TrilinosWrappers::MPI::Vector q, q_old, z;
     for (auto *v : {&q, &q_old, &z})
       disc.reinit_owned(*v);

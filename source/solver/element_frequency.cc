@@ -1,3 +1,4 @@
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/grid/grid_generator.h>
 
 #include <sulcus/solver/element_frequency.h>
@@ -32,6 +33,7 @@ namespace sulcus
       , x(fe.n_dofs_per_cell())
       , y(fe.n_dofs_per_cell())
       , z(fe.n_dofs_per_cell())
+      , gradients(fe.n_dofs_per_cell())
   {
   }
 
@@ -44,6 +46,18 @@ namespace sulcus
   {
     fe_values.reinit(cell);
     return from_values(fe_values);
+  }
+
+
+
+  template <int dim>
+  double
+  ElementFrequency<dim>::omega_square(
+    const typename Triangulation<dim>::cell_iterator &cell,
+    const Vector<double>                             &displacement)
+  {
+    fe_values.reinit(cell);
+    return from_values(fe_values, &displacement);
   }
 
 
@@ -65,23 +79,47 @@ namespace sulcus
 
   template <int dim>
   double
-  ElementFrequency<dim>::from_values(const FEValues<dim> &fe_values)
+  ElementFrequency<dim>::from_values(const FEValues<dim>  &fe_values,
+                                     const Vector<double> *displacement)
   {
     const unsigned int n = fe.n_dofs_per_cell();
-    stiffness            = 0.;
-    inverse_sqrt_mass    = 0.;
+    // F at each quadrature point first: a cell inverted anywhere keeps its
+    // reference stiffness everywhere, not a mixture.
+    const Tensor<2, dim> identity = unit_symmetric_tensor<dim>();
+    inverse_transpose.assign(fe_values.n_quadrature_points, identity);
+    det.assign(fe_values.n_quadrature_points, 1.);
+    if (displacement != nullptr)
+      for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+      {
+        Tensor<2, dim> F = identity;
+        for (unsigned int i = 0; i < n; ++i)
+          F[fe.system_to_component_index(i).first]
+            += (*displacement)(i)*fe_values.shape_grad(i, q);
+        det[q] = determinant(F);
+        if (!(det[q] > 0.))
+          return from_values(fe_values);
+        inverse_transpose[q] = transpose(invert(F));
+      }
+    stiffness         = 0.;
+    inverse_sqrt_mass = 0.;
     for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
     {
-      const double dx = fe_values.JxW(q);
+      // The mass of the reference cell, the stiffness of the deformed one.
+      const double dX = fe_values.JxW(q);
+      const double dx = det[q] * dX;
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        gradients[i] = inverse_transpose[q] * fe_values.shape_grad(i, q);
+        inverse_sqrt_mass(i) += fe_values.shape_value(i, q) * dX;
+      }
       for (unsigned int i = 0; i < n; ++i)
       {
         const unsigned int ci = fe.system_to_component_index(i).first;
-        const auto        &gi = fe_values.shape_grad(i, q);
-        inverse_sqrt_mass(i) += fe_values.shape_value(i, q) * dx;
+        const auto        &gi = gradients[i];
         for (unsigned int j = 0; j < n; ++j)
         {
           const unsigned int cj = fe.system_to_component_index(j).first;
-          const auto        &gj = fe_values.shape_grad(j, q);
+          const auto        &gj = gradients[j];
           // λ div φ_i div φ_j + 2μ ε(φ_i) : ε(φ_j) for φ_i = N_i e_ci.
           double k = lambda * gi[ci] * gj[cj] + gi[cj] * gj[ci];
           if (ci == cj)

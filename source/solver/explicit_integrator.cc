@@ -50,6 +50,9 @@ namespace sulcus
     // Thousands of residuals per mesh: worth a matrix-free force.
     a.model.use_matrix_free(prm_.matrix_free_force);
     has_couplings = a.model.has_term("self-contact");
+    // The contact mass scaling limits what the pairs add to the body's
+    // own ω²: the estimate must not count them in the body.
+    dynamics->estimate_without_contact(contact_scaling());
     for (auto *vector : {&u, &v, &u_start, &v_start})
       a.discretisation.reinit_owned(*vector);
     if (Utilities::MPI::this_mpi_process(a.discretisation.comm) == 0)
@@ -57,7 +60,7 @@ namespace sulcus
                        a.output_directory + "/explicit.csv",
                        "t,steps,dt,stable_step,omega_max,lanczos_gap,"
                        "coupling_share,kinetic_energy,elastic_energy,"
-                       "kinetic_ratio,cutbacks,contact_mass",
+                       "kinetic_ratio,cutbacks,contact_mass,scaled_mass",
                        a.resumed);
   }
 
@@ -74,9 +77,29 @@ namespace sulcus
                     << std::setprecision(3) << 100. * scaling.scaled_cells
                     << " % of the cells and adds " << 100. * scaling.added_mass
                     << " % to the mass (the stiffest cell acts like a cube of "
-                    << scaling.stiffest_size << ")" << std::endl;
+                    << scaling.stiffest_size << ")"
+                    << (deformed_scaling() ? " before it deforms" : "")
+                    << std::endl;
+    scaled_mass = scaling.added_mass;
     // The spectrum of the new mesh is not that of the old one.
     estimated_at = -1.;
+  }
+
+
+
+  template <int dim>
+  void
+  ExplicitIntegrator<dim>::follow_deformation(const bool keep_energy)
+  {
+    if (!deformed_scaling())
+      return;
+    const auto scaling
+      = dynamics->follow_deformation(u, keep_energy ? &v : nullptr);
+    scaled_mass = scaling.added_mass;
+    // Masses that rose only lower the spectrum; one that fell by more than
+    // the safety factor covers may raise it.
+    if (scaling.lightest < 0.9)
+      estimated_at = -1.;
   }
 
 
@@ -129,7 +152,9 @@ namespace sulcus
   Assembly
   ExplicitIntegrator<dim>::start(const double t0)
   {
-    v                = 0.;
+    v = 0.;
+    // A stage may start deformed (its state carried over).
+    follow_deformation(false);
     const Assembly a = dynamics->evaluate(u, t0);
     last_energy      = a.energy;
     last_min_J       = a.min_J;
@@ -238,7 +263,8 @@ namespace sulcus
         << stable_step << ',' << std::sqrt(omega_square) << ',' << last_gap
         << ',' << coupling_share << ',' << kinetic << ',' << leg.state.energy
         << ',' << (leg.state.energy > 0. ? kinetic / leg.state.energy : 0.)
-        << ',' << cutbacks << ',' << leg.contact_mass << '\n'
+        << ',' << cutbacks << ',' << leg.contact_mass << ',' << scaled_mass
+        << '\n'
         << std::flush;
   }
 
@@ -279,6 +305,8 @@ namespace sulcus
         last_energy           = leg.state.energy;
         last_min_J            = leg.state.min_J;
         access->model.step_accepted(u, report.dt);
+        // The cells as this step left them set the masses of the next.
+        follow_deformation(true);
         write_row(target, leg, report.cutbacks);
         // Back towards the full step after a cut-back.
         step_scale = std::min(1., 2. * step_scale);
@@ -353,6 +381,8 @@ namespace sulcus
     result.equilibrated_energy = a.energy;
     if (!a.valid)
       result.failure = "det F <= 0 in the transferred state";
+    else
+      follow_deformation(false);
     last_energy = a.energy;
     last_min_J  = a.min_J;
     estimate(t);
@@ -393,6 +423,11 @@ namespace sulcus
     last_min_J      = record.number("integrator.last_min_J");
     estimated_min_J = record.number("integrator.estimated_min_J");
     last_energy     = record.number("integrator.last_energy");
+    // The masses are those of the state written (they followed it before
+    // it was written), and the estimate is due when it was.
+    const double due = estimated_at;
+    follow_deformation(false);
+    estimated_at = due;
   }
 
 

@@ -218,6 +218,17 @@ namespace sulcus
                       "that slivers and skewed cells of an imported mesh do "
                       "not set the step for all; 0 is off. The added mass is "
                       "reported; it slows only the motion of those cells.");
+    prm.declare_entry("Mass scaling configuration",
+                      "reference",
+                      Patterns::Selection("deformed|reference"),
+                      "reference: the frequencies of the mass scaling are "
+                      "those of the undeformed mesh, for the whole run; "
+                      "deformed: those of the cells as they are deformed, "
+                      "evaluated again after every reported step, so that "
+                      "cells that growth and creases make stiffer are made "
+                      "heavier too (explicit.csv: scaled_mass). deformed "
+                      "takes fewer steps and adds more mass, which slows "
+                      "the snaps (doc/benchmarks.md).");
     prm.declare_entry("Contact mass scaling",
                       "0",
                       Patterns::Double(),
@@ -246,16 +257,17 @@ namespace sulcus
   {
     prm.enter_subsection("Time integration");
     prm.enter_subsection("Explicit");
-    density              = prm.get_double("Density");
-    damping              = prm.get_double("Damping");
-    safety_factor        = prm.get_double("Safety factor");
-    report_interval      = prm.get_double("Report interval");
-    estimate_interval    = prm.get_double("Estimate interval");
-    lanczos_iterations   = prm.get_integer("Lanczos iterations");
-    max_cutbacks         = prm.get_integer("Max cutbacks");
-    mass_scaling_size    = prm.get_double("Mass scaling size");
-    contact_mass_scaling = prm.get_double("Contact mass scaling");
-    matrix_free_force    = prm.get_bool("Matrix-free force");
+    density               = prm.get_double("Density");
+    damping               = prm.get_double("Damping");
+    safety_factor         = prm.get_double("Safety factor");
+    report_interval       = prm.get_double("Report interval");
+    estimate_interval     = prm.get_double("Estimate interval");
+    lanczos_iterations    = prm.get_integer("Lanczos iterations");
+    max_cutbacks          = prm.get_integer("Max cutbacks");
+    mass_scaling_size     = prm.get_double("Mass scaling size");
+    mass_scaling_deformed = prm.get("Mass scaling configuration") == "deformed";
+    contact_mass_scaling  = prm.get_double("Contact mass scaling");
+    matrix_free_force     = prm.get_bool("Matrix-free force");
     prm.leave_subsection();
     prm.leave_subsection();
     const std::string at = "Time integration/Explicit/";

@@ -31,6 +31,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
@@ -884,6 +885,51 @@ end
       deallog << "  " << name << ": within 1e-3 of the exact eigenvalue: "
               << (std::abs(mine / exact - 1.) < 1e-3 ? "yes" : "NO")
               << "; acts like a cube of " << std::sqrt(unit / mine)
+              << std::endl;
+    }
+    // A displaced cell: the unit cube moved by x = A X has the stiffness
+    // of the cell A makes and the mass of the cube, so ω² = ω²(A cube)
+    // det A for an affine map (its lumped mass is det A times the cube's).
+    // Rigid motions leave ω² alone; an inverted cell keeps the cube's.
+    const auto        &unit_cell = meshes.front()->begin_active();
+    Tensor<2, dim>     rotation;
+    const double       angle = 0.5;
+    const unsigned int last  = dim - 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      rotation[d][d] = 1.;
+    rotation[0][0] = rotation[last][last] = std::cos(angle);
+    rotation[0][last]                     = -std::sin(angle);
+    rotation[last][0]                     = std::sin(angle);
+    Tensor<2, dim> squash                 = unit_symmetric_tensor<dim>();
+    squash[last][last]                    = 0.1;
+    Tensor<2, dim> shear                  = unit_symmetric_tensor<dim>();
+    shear[0][1]                           = 2.;
+    Tensor<2, dim> mirror                 = unit_symmetric_tensor<dim>();
+    mirror[0][0]                          = -1.;
+    const std::vector<std::pair<std::string, Tensor<2, dim>>> maps{
+      {"rotated", rotation},
+      {"scaled by 0.1", 0.1 * unit_symmetric_tensor<dim>()},
+      {"sheared by 2", shear},
+      {"squashed to 1:10", squash},
+      {"mirrored (inverted)", mirror}};
+    for (const auto &[name, A] : maps)
+    {
+      Vector<double> displacement(fe.n_dofs_per_cell());
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      {
+        const auto [c, node] = fe.system_to_component_index(i);
+        displacement(i)      = (A * cube[node] - cube[node])[c];
+      }
+      const double deformed = frequency.omega_square(unit_cell, displacement);
+      std::vector<Point<dim>> moved;
+      for (const auto &p : cube)
+        moved.emplace_back(determinant(A) > 0. ? Point<dim>(A * p) : p);
+      const auto  &tria     = meshes.emplace_back(cell_of(moved));
+      const double expected = frequency.omega_square(tria->begin_active())
+                              * (determinant(A) > 0. ? determinant(A) : 1.);
+      deallog << "  the unit cube " << name << ": omega^2 " << deformed
+              << ", as the cell it becomes with the cube's mass: "
+              << (std::abs(deformed / expected - 1.) < 1e-10 ? "yes" : "NO")
               << std::endl;
     }
     Triangulation<dim> &mesh

@@ -101,6 +101,11 @@ namespace
   {
     const std::string straight = name + "-straight",
                       resumed  = name + "-resumed";
+    // Records and checkpoints of an earlier run of this test would be
+    // picked up by the stopped run.
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      for (const auto &dir : {straight, resumed})
+        std::filesystem::remove_all(dir);
     run<dim>(text, straight, RunOptions());
     RunOptions stop;
     stop.stop_after_step = k;
@@ -138,7 +143,9 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog(6);
   // The explicit damped dynamics of the disk, through the first steps of
-  // contact (velocity, stable-step estimate and step scale restored).
+  // contact (velocity, stable-step estimate and step scale restored), with
+  // the mass scaling of the deformed cells (the masses of the state
+  // written, not of the reference mesh).
   check<2>("explicit disk",
            std::string(R"(
 set Dimension = 2
@@ -163,7 +170,9 @@ subsection Time integration
   set Method   = explicit
   set End time = 0.2
   subsection Explicit
-    set Report interval = 0.02
+    set Report interval            = 0.02
+    set Mass scaling size          = 0.03
+    set Mass scaling configuration = deformed
   end
 end
 subsection Checkpoint

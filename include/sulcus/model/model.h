@@ -27,6 +27,18 @@ namespace sulcus
   template <int dim>
   class Scene;
 
+  /** Which terms Model::assemble() sums. */
+  enum class TermSet
+  {
+    /** Every term: the residual of the model. */
+    all,
+    /**
+     * Not the terms whose stiffness Term::frequency_bound() bounds
+     * (contact): the operator of a spectral estimate that adds the bound.
+     */
+    without_bounded
+  };
+
   /** Sums and extremes of one pass over the cells (Model::assemble()). */
   struct Assembly
   {
@@ -103,13 +115,15 @@ namespace sulcus
      * Assemble the residual into @p residual (and, if @p tangent is not
      * null, the tangent) at the state @p u (owned; ghosted here), through
      * the constraints. @p unconstrained, if given, also receives the
-     * residual without constraints (for the support reactions).
+     * residual without constraints (for the support reactions). @p terms:
+     * all of them, or those a spectral estimate differentiates.
      */
     Assembly
     assemble(const TrilinosWrappers::MPI::Vector &u,
              TrilinosWrappers::MPI::Vector       &residual,
              TrilinosWrappers::SparseMatrix      *tangent,
-             TrilinosWrappers::MPI::Vector       *unconstrained = nullptr);
+             TrilinosWrappers::MPI::Vector       *unconstrained = nullptr,
+             TermSet                              terms         = TermSet::all);
 
     /**
      * Whether residual-only passes (no tangent, no unconstrained residual)

@@ -277,6 +277,18 @@ namespace sulcus
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const;
 
     /**
+     * Whether frequency_bound() bounds all of the term's stiffness, the
+     * couplings that act now as well as those that may engage: then an
+     * estimate of the spectrum may leave the term out (Model::assemble()
+     * with TermSet::without_bounded) and add the bound, which the contact
+     * mass scaling keeps in check; the pairs' penalty at a few light
+     * surface nodes no longer passes for stiffness of the body. False by
+     * default.
+     */
+    virtual bool
+    bounds_its_frequency() const;
+
+    /**
      * Raise owned entries of the lumped mass @p mass so that
      * frequency_bound(mass) is at most @p omega_square, and return that
      * bound for the raised mass (local, as frequency_bound(); one pass over

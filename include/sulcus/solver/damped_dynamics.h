@@ -25,10 +25,12 @@ namespace sulcus
      */
     double upper = 0.;
     /**
-     * Model::frequency_bound(): what couplings that are not yet acting
-     * (contact candidates) may add. Since the largest eigenvalue of a sum
-     * of positive semi-definite operators is at most the sum of theirs,
-     * upper + couplings bounds ω²_max until the next estimate.
+     * Model::frequency_bound(): what the contact pairs, those that push
+     * and those that may engage, add (with estimate_without_contact() the
+     * Lanczos operator leaves them out, and upper is the body's own).
+     * Since the largest eigenvalue of a sum of positive semi-definite
+     * operators is at most the sum of theirs, upper + couplings bounds
+     * ω²_max until the next estimate.
      */
     double       couplings  = 0.;
     unsigned int iterations = 0;
@@ -56,8 +58,11 @@ namespace sulcus
    * leave the unit disk through -1 exactly at Δt ω = 2), so the step limit
    * is a property of M and K alone. ω²_max is the largest eigenvalue of
    * M^-1/2 K M^-1/2, found by Lanczos iterations whose products K y are
-   * directional differences of the residual: every term (contact too)
-   * is in it, and no matrix is assembled.
+   * directional differences of the residual: every term is in it (with
+   * contact mass scaling all but contact, which comes in through its own
+   * bound, coupling_bound(): a penalty at a few light surface nodes would
+   * otherwise be taken for the stiffness of the body, and the scaling
+   * could not limit it), and no matrix is assembled.
    */
   template <int dim>
   class DampedDynamics
@@ -66,6 +71,15 @@ namespace sulcus
     DampedDynamics(const Discretisation<dim> &discretisation,
                    Model<dim>                &model,
                    TimerOutput               &timer);
+
+    /**
+     * Whether estimate_frequency() leaves contact out of its operator
+     * (its stiffness then enters through coupling_bound() alone): for the
+     * contact mass scaling, which limits that bound. Off by default: the
+     * Lanczos operator has every term, the bound is added on top.
+     */
+    void
+    estimate_without_contact(bool without);
 
     /** What reinit() did to the mass. */
     struct MassScaling
@@ -79,6 +93,12 @@ namespace sulcus
        * cell (before scaling): what a scaling size has to exceed to act.
        */
       double stiffest_size = 0.;
+      /**
+       * follow_deformation(): the smallest ratio of a new lumped mass to
+       * the one before, without contact mass scaling (below 1: the
+       * spectrum may have risen).
+       */
+      double lightest = 1.;
     };
 
     /**
@@ -90,6 +110,18 @@ namespace sulcus
      */
     MassScaling
     reinit(double density, double scaling_size = 0.);
+
+    /**
+     * The mass scaling of reinit() evaluated again on the cells deformed
+     * by @p u (ElementFrequency on the deformed cell): growth and creases
+     * make cells stiffer as the run goes, and the masses follow. Where a
+     * mass grows @p v keeps its momentum, where it falls its velocity, so
+     * the kinetic energy never grows; no @p v: the masses alone (a mesh
+     * just made, a resumed run). Collective.
+     */
+    MassScaling
+    follow_deformation(const TrilinosWrappers::MPI::Vector &u,
+                       TrilinosWrappers::MPI::Vector       *v);
 
     /**
      * R(@p u) at @p t into residual() (the model moved to t, contact
@@ -159,6 +191,14 @@ namespace sulcus
     restore_mass();
 
   private:
+    /**
+     * ρ M_L with the mass scaling of each cell into mass, the cells
+     * taken in the reference configuration or displaced by @p
+     * displacement (ghosted); returns what the scaling did.
+     */
+    MassScaling
+    assemble_mass(const TrilinosWrappers::MPI::Vector *displacement);
+
     /** @p result = M^-1/2 K M^-1/2 @p w at the last evaluated state. */
     void
     apply_scaled_tangent(const TrilinosWrappers::MPI::Vector &w,
@@ -168,6 +208,11 @@ namespace sulcus
     Model<dim>                &model;
     TimerOutput               &timer;
     bool                       has_contact;
+    /**
+     * The terms of the estimate: all, or all but contact, whose springs
+     * coupling_bound() bounds (Term::bounds_its_frequency()).
+     */
+    TermSet spectral_terms;
     /** 1 / mass and 1 / √mass on the free DoFs (0 where constrained). */
     void
     update_inverse_mass();
@@ -185,14 +230,19 @@ namespace sulcus
     TrilinosWrappers::MPI::Vector base_mass;
     /** The sum of base_mass over all DoFs. */
     double total_mass = 0.;
+    /** ρ and the mass scaling size of reinit(). */
+    double mass_density      = 0.;
+    double mass_scaling_size = 0.;
     /** Per owned DoF: the start vector of estimate_frequency(). */
     std::vector<double>           lanczos_start;
     TrilinosWrappers::MPI::Vector inverse_mass;
     TrilinosWrappers::MPI::Vector inverse_sqrt_mass;
     TrilinosWrappers::MPI::Vector force;
     /** Residual of the last evaluate(); the state of the last estimate. */
-    TrilinosWrappers::MPI::Vector         base_state;
-    TrilinosWrappers::MPI::Vector         base_force;
+    TrilinosWrappers::MPI::Vector base_state;
+    TrilinosWrappers::MPI::Vector base_force;
+    /** The residual at base_state of the terms the estimate takes. */
+    TrilinosWrappers::MPI::Vector         spectral_force;
     mutable TrilinosWrappers::MPI::Vector scratch;
   };
 } // namespace sulcus

@@ -123,6 +123,22 @@ namespace sulcus
     double coupling_share = 0.;
     /** Whether a term may add couplings between estimates (contact). */
     bool has_couplings = false;
+    /** Whether the mass scaling follows the deformation. */
+    bool
+    deformed_scaling() const
+    {
+      return prm_.mass_scaling_size > 0. && prm_.mass_scaling_deformed;
+    }
+    /**
+     * Mass scaling on the cells as @p u deforms them (if it follows the
+     * deformation), @p v adjusted if @p keep_energy (see
+     * DampedDynamics::follow_deformation()); a mass that fell calls for a
+     * new estimate.
+     */
+    void
+    follow_deformation(bool keep_energy);
+    /** The mass added by the mass scaling, over the unscaled mass. */
+    double scaled_mass = 0.;
     /** Whether contact mass scaling is on (and there is contact). */
     bool
     contact_scaling() const

@@ -111,6 +111,11 @@ namespace sulcus
      */
     double mass_scaling_size = 0.;
     /**
+     * Whether the mass scaling follows the deformed cells (re-evaluated
+     * after every reported step) or is fixed by the reference mesh.
+     */
+    bool mass_scaling_deformed = false;
+    /**
      * Contact mass scaling: the largest ω² contact pairs may add, over the
      * elastic ω²_max; the pressed nodes are made heavier (0: off).
      */

@@ -437,10 +437,10 @@ namespace sulcus
 
 
   template <int dim>
-  template <typename Spring>
+  template <typename Demand>
   void
   ContactTerm<dim>::for_each_spring(const TrilinosWrappers::MPI::Vector &mass,
-                                    const Spring &spring) const
+                                    const Demand &demand) const
   {
     const double h     = access->growth.current_thickness();
     const double K     = access->profile.bulk_modulus(0., h);
@@ -449,6 +449,10 @@ namespace sulcus
       const auto dof = surface.dof(v, 0);
       return mass.in_local_range(dof) && mass(dof) > 0.;
     };
+    // Per vertex the stiffest spring that presses it, as slave or wall.
+    std::map<unsigned int, double> local;
+    const auto spring = [&](const unsigned int v, const double stiffness)
+    { local[v] = std::max(local[v], stiffness); };
     for (unsigned int i = 0; i < slaves.size(); ++i)
     {
       const unsigned int s = slaves[i];
@@ -456,21 +460,25 @@ namespace sulcus
       // curved surface's own second ring, which never push: only a slave
       // with a candidate within reach counts (the explicit integrator asks
       // at every step, so the step shortens as soon as a pair engages).
-      const Point<dim> &x_s   = surface.position(s);
-      const double      range = reach() * surface.spacing(s);
-      const bool        near  = std::any_of(
-        candidates[i].begin(),
-        candidates[i].end(),
-        [&](const unsigned int f)
+      const Point<dim> &x_s     = surface.position(s);
+      const double      range   = reach() * surface.spacing(s);
+      double            nearest = range;
+      unsigned int      wall    = numbers::invalid_unsigned_int;
+      for (const unsigned int f : candidates[i])
+      {
+        const auto points = face_points(f);
+        if (!(box_distance_square<dim>(x_s, points) < nearest * nearest))
+          continue;
+        const auto   x = pair_coordinates<dim>(x_s, points);
+        const double d
+          = feature_distance<dim>(x.data(), nearest_feature<dim>(x_s, points));
+        if (d < nearest)
         {
-          const auto points = face_points(f);
-          if (!(box_distance_square<dim>(x_s, points) < range * range))
-            return false;
-          const auto x = pair_coordinates<dim>(x_s, points);
-          return feature_distance<dim>(x.data(),
-                                       nearest_feature<dim>(x_s, points))
-                 < range;
-        });
+          nearest = d;
+          wall    = f;
+        }
+      }
+      const bool near = wall != numbers::invalid_unsigned_int;
       const bool on_plane
         = plane
           && std::abs(surface.position(s)[plane->axis] - plane->position)
@@ -486,6 +494,14 @@ namespace sulcus
              + internal::contact::barrier_stiffness(delta - penetration[i],
                                                     barrier * delta));
       spring(s, (near ? 2. : 1.) * kA);
+      // The pair k A g gᵀ (g the slave's 1 and the wall's weights, which
+      // sum to one) has the frequency k A (1/m_s + Σ w_j²/m_j), at most
+      // k A (1/m_s + 1/min m_j): a spring of 2 k A at the slave and at each
+      // vertex of its wall bounds it, whatever the masses, and raising
+      // both to 2 k A / ω² brings it to ω².
+      if (near)
+        for (const unsigned int v : surface.face(wall))
+          spring(v, 2. * kA);
     }
     // Two edges pressed by the guard, with the mass of the owned end.
     for (unsigned int i = 0; i < std::min(edge_gaps.size(), edges.size()); ++i)
@@ -502,6 +518,21 @@ namespace sulcus
                                                     barrier * guard));
       spring(a, 2. * kA);
     }
+    // Walls at a rank's border have vertices that another rank owns: each
+    // vertex's springs meet where its mass is.
+    std::vector<std::pair<unsigned int, double>> foreign;
+    for (const auto &[v, stiffness] : local)
+      if (!owned(v))
+        foreign.emplace_back(v, stiffness);
+    const auto all_foreign
+      = Utilities::MPI::all_gather(access->discretisation.comm, foreign);
+    for (const auto &list : all_foreign)
+      for (const auto &[v, stiffness] : list)
+        if (owned(v))
+          local[v] = std::max(local[v], stiffness);
+    for (const auto &[v, stiffness] : local)
+      if (owned(v))
+        demand(v, stiffness);
   }
 
 
@@ -523,12 +554,21 @@ namespace sulcus
 
 
   template <int dim>
+  bool
+  ContactTerm<dim>::bounds_its_frequency() const
+  {
+    return true;
+  }
+
+
+
+  template <int dim>
   double
   ContactTerm<dim>::raise_mass(TrilinosWrappers::MPI::Vector &mass,
                                const double omega_square) const
   {
-    // Written through the local range: no compress, so that ranks
-    // without springs need not take part.
+    // Written through the local range (the vertices are owned): no
+    // compress.
     const auto first = mass.local_range().first;
     std::vector<std::pair<unsigned int, double>> springs;
     for_each_spring(mass,
@@ -542,8 +582,7 @@ namespace sulcus
                         m         = std::max(m, needed);
                       }
                     });
-    // The bound of the raised mass, as frequency_bound() would find it
-    // (a vertex with several springs is raised to the largest).
+    // The bound of the raised mass, as frequency_bound() would find it.
     double bound = 0.;
     for (const auto &[v, stiffness] : springs)
       bound = std::max(bound, stiffness / mass(surface.dof(v, 0)));

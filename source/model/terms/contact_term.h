@@ -110,13 +110,17 @@ namespace sulcus
     couplings_changed() const override;
 
     /**
-     * 2 k A_s / m_s over the owned slaves with candidates (a slave and a
-     * wall as heavy as it; k A_s / m_s against the rigid plane): the
-     * penalty stiffness of pairs that may engage before the next estimate
-     * of the stable step.
+     * The largest k / m over the owned vertices of the springs of
+     * for_each_spring(): the penalty stiffness of the pairs that push or
+     * may engage before the next estimate of the stable step, at the
+     * slaves and at the walls they press (collective).
      */
     double
     frequency_bound(const TrilinosWrappers::MPI::Vector &mass) const override;
+
+    /** Its springs cover the pairs that push as well as the near ones. */
+    bool
+    bounds_its_frequency() const override;
 
     /** The slaves' and guarded edges' masses raised to their springs. */
     double
@@ -155,17 +159,19 @@ namespace sulcus
     apply_carried_law();
 
     /**
-     * @p spring(v, k) for every owned surface vertex v that a pair may
-     * press with the spring k before the next estimate: the slaves with a
-     * candidate within reach (2 k A_s against a wall as heavy as the
-     * slave, k A_s against the rigid plane), each stiffened by the
-     * barrier at its last gap, and the owned end of each guarded edge
-     * (2 k a²). The springs of frequency_bound() and raise_mass().
+     * @p demand(v, k) for every owned surface vertex v that pairs may
+     * press before the next estimate, k the stiffest of their springs at
+     * v: a slave with a candidate within reach has 2 k A_s, and so has
+     * each vertex of its nearest face (the pair's frequency is at most
+     * 2 k A_s over the smaller of the two masses; k A_s against the rigid
+     * plane), each stiffened by the barrier at its last gap; the owned end
+     * of a guarded edge has 2 k a². Over the pairs at a vertex on any rank
+     * (collective). The springs of frequency_bound() and raise_mass().
      */
-    template <typename Spring>
+    template <typename Demand>
     void
     for_each_spring(const TrilinosWrappers::MPI::Vector &mass,
-                    const Spring                        &spring) const;
+                    const Demand                        &demand) const;
 
     /**
      * Where the penalty starts, over a: the skin and half the onset width
