@@ -4,31 +4,42 @@
 # 0.05 t, rate 1.9, contact on) sampled by `sulcus-morph sample ellipsoid
 # --level 5` and imported with three cortex layers of 0.033 to a depth of
 # 0.1 under a surface of SURFACE (tetrahedron edge; each surface triangle
-# becomes three quadrilaterals), run on 2 ranks to t = END without mass
-# scaling and with `Mass scaling size` = each of SIZES. Writes
-# layered.csv: per run and reported step (0.01 of t) the leapfrog steps,
-# stable step, share of ω² from contact, GI, min J, penetration and the
-# wall time since the start, and layered_summary.csv: per run cells, the
-# share of cells scaled, added mass, the mesh time, the time stepping
-# time, leapfrog steps and cut-backs. doc/benchmarks.md reads them.
+# becomes three quadrilaterals), run on 2 ranks to t = END with `Mass
+# scaling size` = each of SIZES (0: none), `Contact mass scaling` =
+# CONTACT and `Mass scaling configuration` = CONFIG. Writes NAME.csv: per
+# run and reported step (0.01 of t) the leapfrog steps, stable step, share
+# of ω² from contact, GI, min J, penetration, the masses added by the
+# mass scaling and by the contact mass scaling, the cut-backs and the wall
+# time since the start, and NAME_summary.csv: per run cells, the share of
+# cells scaled, added mass, the mesh time, the time stepping time,
+# leapfrog steps and cut-backs. doc/benchmarks.md reads them: layered.csv
+# is the default run to the onset (written before the columns scaled_mass,
+# contact_mass and cutbacks were added), layered_contact.csv the run past
+# it (`layered.sh BUILD 0.5 0.02 0.08 1 reference layered_contact`) and
+# layered_contact_deformed.csv the same with the masses of the deformed
+# cells (`... 1 deformed layered_contact_deformed`).
 #
 #   benchmarks/explicit/layered.sh [BUILD_DIR] [END] [SIZES] [SURFACE]
+#                                  [CONTACT] [CONFIG] [NAME]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$(cd "$here/../.." && pwd)/build}
 end=${2:-0.25}
-sizes=${3:-"0.02"}
+sizes=${3:-"0 0.02"}
 surface=${4:-0.08}
+contact=${5:-0}
+config=${6:-reference}
+name=${7:-layered}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 "$build/sulcus-morph" sample ellipsoid --level 5 --out "$work/ellipsoid.off" > /dev/null
-echo "mass_scaling_size,t,leapfrog_steps,stable_step,coupling_share,gyrification_index,min_J,max_relative_penetration,wall_s" \
-  > "$here/layered.csv"
+echo "mass_scaling_size,t,leapfrog_steps,stable_step,coupling_share,gyrification_index,min_J,max_relative_penetration,scaled_mass,contact_mass,cutbacks,wall_s" \
+  > "$here/$name.csv"
 echo "mass_scaling_size,surface_cell_size,cells,scaled_cells,added_mass,stiffest_size,mesh_s,stepping_s,leapfrog_steps,cutbacks" \
-  > "$here/layered_summary.csv"
-for a in 0 $sizes; do
+  > "$here/${name}_summary.csv"
+for a in $sizes; do
   cat > "$work/case.prm" <<PRM
 set Dimension = 3
 subsection Scene
@@ -63,7 +74,9 @@ subsection Time integration
   subsection Explicit
     set Density           = 0.01
     set Damping           = 10
-    set Mass scaling size = $a
+    set Mass scaling size          = $a
+    set Mass scaling configuration = $config
+    set Contact mass scaling       = $contact
   end
 end
 subsection Output
@@ -76,8 +89,9 @@ subsection Contact
 end
 PRM
   rm -rf "$work/out"
+  # A run that stops (exit 3: cut-backs exhausted) is recorded up to there.
   mpirun -np 2 "$build/sulcus" --output-dir "$work/out" "$work/case.prm" \
-    > "$work/log" 2>&1
+    > "$work/log" 2>&1 || echo "sulcus stopped with exit code $?" >> "$work/log"
   # The wall time of each reported step from the log's elapsed column.
   awk -v a="$a" '
     /^step / { for (i = 1; i <= NF; ++i) if ($i ~ /^[0-9]+:[0-9][0-9]:[0-9][0-9]$/) {
@@ -85,12 +99,13 @@ PRM
     END { for (i = 1; i <= n; ++i) print w[i] }' "$work/log" > "$work/wall"
   awk -F, -v a="$a" -v wall="$work/wall" '
     FILENAME == ARGV[1] && FNR == 1 { for (i = 1; i <= NF; ++i) e[$i] = i; next }
-    FILENAME == ARGV[1] { steps[FNR - 1] = $e["steps"]; dt[FNR - 1] = $e["stable_step"]; cs[FNR - 1] = $e["coupling_share"]; next }
+    FILENAME == ARGV[1] { steps[FNR - 1] = $e["steps"]; dt[FNR - 1] = $e["stable_step"]; cs[FNR - 1] = $e["coupling_share"]
+                          sm[FNR - 1] = $e["scaled_mass"]; cm[FNR - 1] = $e["contact_mass"]; cb[FNR - 1] = $e["cutbacks"]; next }
     FNR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     $c["t"] + 0 > 0 { k++; getline w < wall
       print a "," $c["t"] "," steps[k] "," dt[k] "," cs[k] "," $c["gyrification_index"] "," \
-            $c["min_J"] "," $c["max_relative_penetration"] "," w }' \
-    "$work/out/explicit.csv" "$work/out/statistics.csv" >> "$here/layered.csv"
+            $c["min_J"] "," $c["max_relative_penetration"] "," sm[k] "," cm[k] "," cb[k] "," w }' \
+    "$work/out/explicit.csv" "$work/out/statistics.csv" >> "$here/$name.csv"
   cells=$(sed -n 's/^sulcus: mesh of \([0-9]*\) cells.*/\1/p; s/^sulcus: 3D, Q1, \([0-9]*\) cells.*/\1/p' "$work/log" | head -1)
   scaled=$(sed -n 's/.*raises the density of \([0-9.e+-]*\) % of the cells.*/\1/p' "$work/log" | head -1)
   added=$(sed -n 's/.* and adds \([0-9.e+-]*\) % to the mass.*/\1/p' "$work/log" | head -1)
@@ -99,5 +114,5 @@ PRM
   total=$(awk '/Total wallclock/ { gsub(/s/, "", $9); print $9 }' "$work/log")
   steps=$(awk -F, 'NR > 1 { n += $2; c += $11 } END { print n "," c }' "$work/out/explicit.csv")
   echo "$a,$surface,$cells,${scaled:-0},${added:-0},${stiffest:-},$mesh,$(awk -v t="$total" -v m="$mesh" 'BEGIN { printf "%.1f", t - m }'),$steps" \
-    | tee -a "$here/layered_summary.csv"
+    | tee -a "$here/${name}_summary.csv"
 done
