@@ -109,9 +109,7 @@ namespace sulcus
     mass_density             = density;
     mass_scaling_size        = scaling_size;
     const MassScaling result = assemble_mass(nullptr);
-    base_mass                = mass;
-    total_mass               = base_mass.l1_norm();
-    update_inverse_mass();
+    keep_as_base_mass();
     set_lanczos_start();
     return result;
   }
@@ -200,9 +198,7 @@ namespace sulcus
         lightest = std::min(lightest, after / base_mass.begin()[k]);
     }
     result.lightest = Utilities::MPI::min(lightest, disc.comm);
-    base_mass       = mass;
-    total_mass      = base_mass.l1_norm();
-    update_inverse_mass();
+    keep_as_base_mass();
     return result;
   }
 
@@ -245,6 +241,17 @@ namespace sulcus
                 std::llround(point->second[d] * 1073741824.));
       lanczos_start[k] = pseudo_random(key);
     }
+  }
+
+
+
+  template <int dim>
+  void
+  DampedDynamics<dim>::keep_as_base_mass()
+  {
+    base_mass  = mass;
+    total_mass = base_mass.l1_norm();
+    update_inverse_mass();
   }
 
 

@@ -213,6 +213,13 @@ namespace sulcus
      * coupling_bound() bounds (Term::bounds_its_frequency()).
      */
     TermSet spectral_terms;
+    /**
+     * The mass just assembled becomes the one each reported step starts
+     * from (and the total the added mass is measured against).
+     */
+    void
+    keep_as_base_mass();
+
     /** 1 / mass and 1 / √mass on the free DoFs (0 where constrained). */
     void
     update_inverse_mass();
