@@ -144,5 +144,12 @@ add_executable(sulcus-residual-speed EXCLUDE_FROM_ALL
 target_link_libraries(sulcus-residual-speed sulcus_lib)
 deal_ii_setup_target(sulcus-residual-speed)
 
+# The contact surface's per-step exchange by deal.II's all_gather and by
+# raw MPI_Allgatherv (benchmarks/gather_speed); built only when asked for.
+add_executable(sulcus-gather-speed EXCLUDE_FROM_ALL
+  benchmarks/gather_speed/gather_speed.cc)
+target_link_libraries(sulcus-gather-speed sulcus_lib)
+deal_ii_setup_target(sulcus-gather-speed)
+
 enable_testing()
 add_subdirectory(tests)

@@ -33,10 +33,10 @@ name=${7:-layered}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+. "$here/rows.sh"
 
 "$build/sulcus-morph" sample ellipsoid --level 5 --out "$work/ellipsoid.off" > /dev/null
-echo "mass_scaling_size,t,leapfrog_steps,stable_step,coupling_share,gyrification_index,min_J,max_relative_penetration,scaled_mass,contact_mass,cutbacks,wall_s" \
-  > "$here/$name.csv"
+echo "mass_scaling_size,$explicit_rows_header" > "$here/$name.csv"
 echo "mass_scaling_size,surface_cell_size,cells,scaled_cells,added_mass,stiffest_size,mesh_s,stepping_s,leapfrog_steps,cutbacks" \
   > "$here/${name}_summary.csv"
 for a in $sizes; do
@@ -92,27 +92,11 @@ PRM
   # A run that stops (exit 3: cut-backs exhausted) is recorded up to there.
   mpirun -np 2 "$build/sulcus" --output-dir "$work/out" "$work/case.prm" \
     > "$work/log" 2>&1 || echo "sulcus stopped with exit code $?" >> "$work/log"
-  # The wall time of each reported step from the log's elapsed column.
-  awk -v a="$a" '
-    /^step / { for (i = 1; i <= NF; ++i) if ($i ~ /^[0-9]+:[0-9][0-9]:[0-9][0-9]$/) {
-                 split($i, h, ":"); w[++n] = h[1] * 3600 + h[2] * 60 + h[3]; break } }
-    END { for (i = 1; i <= n; ++i) print w[i] }' "$work/log" > "$work/wall"
-  awk -F, -v a="$a" -v wall="$work/wall" '
-    FILENAME == ARGV[1] && FNR == 1 { for (i = 1; i <= NF; ++i) e[$i] = i; next }
-    FILENAME == ARGV[1] { steps[FNR - 1] = $e["steps"]; dt[FNR - 1] = $e["stable_step"]; cs[FNR - 1] = $e["coupling_share"]
-                          sm[FNR - 1] = $e["scaled_mass"]; cm[FNR - 1] = $e["contact_mass"]; cb[FNR - 1] = $e["cutbacks"]; next }
-    FNR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
-    $c["t"] + 0 > 0 { k++; getline w < wall
-      print a "," $c["t"] "," steps[k] "," dt[k] "," cs[k] "," $c["gyrification_index"] "," \
-            $c["min_J"] "," $c["max_relative_penetration"] "," sm[k] "," cm[k] "," cb[k] "," w }' \
-    "$work/out/explicit.csv" "$work/out/statistics.csv" >> "$here/$name.csv"
+  explicit_rows "$a" "$work/log" "$work/out" >> "$here/$name.csv"
   cells=$(sed -n 's/^sulcus: mesh of \([0-9]*\) cells.*/\1/p; s/^sulcus: 3D, Q1, \([0-9]*\) cells.*/\1/p' "$work/log" | head -1)
   scaled=$(sed -n 's/.*raises the density of \([0-9.e+-]*\) % of the cells.*/\1/p' "$work/log" | head -1)
   added=$(sed -n 's/.* and adds \([0-9.e+-]*\) % to the mass.*/\1/p' "$work/log" | head -1)
   stiffest=$(sed -n 's/.*acts like a cube of \([0-9.e+-]*\)).*/\1/p' "$work/log" | head -1)
-  mesh=$(awk '/^\| mesh / { gsub(/s/, "", $6); print $6 }' "$work/log")
-  total=$(awk '/Total wallclock/ { gsub(/s/, "", $9); print $9 }' "$work/log")
-  steps=$(awk -F, 'NR > 1 { n += $2; c += $11 } END { print n "," c }' "$work/out/explicit.csv")
-  echo "$a,$surface,$cells,${scaled:-0},${added:-0},${stiffest:-},$mesh,$(awk -v t="$total" -v m="$mesh" 'BEGIN { printf "%.1f", t - m }'),$steps" \
+  echo "$a,$surface,$cells,${scaled:-0},${added:-0},${stiffest:-},$(explicit_totals "$work/log" "$work/out")" \
     | tee -a "$here/${name}_summary.csv"
 done

@@ -6,6 +6,7 @@
 #include <sulcus/geometry/tet_mesh.h>
 #include <sulcus/geometry/tet_mesher.h>
 #include <sulcus/surface/surface_checks.h>
+#include <sulcus/surface/surface_smoothing.h>
 
 #include "mesh_import_tools.h"
 
@@ -172,6 +173,39 @@ namespace sulcus
       return surface;
     }
 
+    /**
+     * Taubin-smooth the checked and normalised input surface by @p passes
+     * and report how far its vertices moved: the mesh is then built on,
+     * fitted and snapped to the smoothed surface, as if it had been read.
+     */
+    void
+    smooth_input(ClosedSurface            &surface,
+                 const unsigned int        passes,
+                 std::vector<std::string> &report)
+    {
+      if (passes == 0)
+        return;
+      const std::vector<Point<3>> before = surface.vertices;
+      smooth_vertices(surface.vertices,
+                      surface.triangles,
+                      passes,
+                      Smoothing::taubin);
+      double largest = 0., sum = 0.;
+      for (std::size_t v = 0; v < before.size(); ++v)
+      {
+        const double moved = surface.vertices[v].distance(before[v]);
+        largest            = std::max(largest, moved);
+        sum += moved;
+      }
+      std::ostringstream s;
+      s << "surface smoothing: " << passes
+        << " Taubin passes moved the vertices by at most " << largest
+        << " (mean " << sum / std::max<std::size_t>(before.size(), 1) << ")";
+      report.push_back(s.str());
+    }
+
+
+
     /** What fit_boundary_to_surface() did. */
     struct BoundaryFit
     {
@@ -263,6 +297,7 @@ namespace sulcus
       ClosedSurface surface = checked_surface(prm);
       report.insert(report.end(), surface.report.begin(), surface.report.end());
       normalise(surface.vertices, prm, report, result);
+      smooth_input(surface, prm.smoothing_passes, report);
 
       TetMesherSizes sizes;
       sizes.surface                   = prm.surface_cell_size;

@@ -104,6 +104,16 @@ namespace sulcus
                       Patterns::Double(0.),
                       "Growth of the tetrahedron size per unit depth below "
                       "the fine band.");
+    prm.declare_entry("Surface smoothing",
+                      "0",
+                      Patterns::Integer(0, 1000),
+                      "Passes of Taubin's λ|μ smoothing over the checked "
+                      "input surface (after normalisation, before anything is "
+                      "meshed): damps roughness of a few input edges, such as "
+                      "the voxel terraces of a marching-cubes MRI surface, "
+                      "that would otherwise seed folds of their own, while "
+                      "the shape and the volume stay; how far the vertices "
+                      "moved is reported. 0: the surface as read.");
     prm.declare_entry("Surface accuracy",
                       "0.1",
                       Patterns::Double(0.),
@@ -169,6 +179,7 @@ namespace sulcus
     fine_band          = prm.get_double("Fine band depth");
     grading            = prm.get_double("Size grading");
     surface_accuracy   = prm.get_double("Surface accuracy");
+    smoothing_passes   = prm.get_integer("Surface smoothing");
     prm.enter_subsection("Cortex layers");
     layers.enabled   = prm.get_bool("Enable");
     const long count = prm.get_integer("Number of layers");
@@ -209,5 +220,9 @@ namespace sulcus
       throw InputError(path("Model"),
                        "a half model cuts a surface before meshing; '" + file
                          + "' is a volume mesh: use Model = whole");
+    if (smoothing_passes > 0 && is_tet_mesh_file(file))
+      throw InputError(path("Surface smoothing"),
+                       "smoothing moves a surface before it is meshed; '" + file
+                         + "' is a volume mesh: use 0");
   }
 } // namespace sulcus

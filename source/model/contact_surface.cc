@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <sulcus/base/mpi_gather.h>
 #include <sulcus/geometry/outward_face.h>
 #include <sulcus/model/contact_surface.h>
 #include <sulcus/model/discretisation.h>
@@ -198,13 +199,14 @@ namespace sulcus
       for (unsigned int c = 0; c < dim; ++c)
         local.push_back(u(dofs_of[v][c]));
     }
-    for (const auto &part : Utilities::MPI::all_gather(comm, local))
-      for (std::size_t i = 0; i < part.size(); i += dim + 1)
-      {
-        const unsigned int v = static_cast<unsigned int>(part[i]);
-        for (unsigned int c = 0; c < dim; ++c)
-          x[v][c] = X[v][c] + part[i + 1 + c];
-      }
+    // Every step: raw doubles, not deal.II's compressed serialisation.
+    const std::vector<double> all = all_gather_doubles(comm, local);
+    for (std::size_t i = 0; i < all.size(); i += dim + 1)
+    {
+      const unsigned int v = static_cast<unsigned int>(all[i]);
+      for (unsigned int c = 0; c < dim; ++c)
+        x[v][c] = X[v][c] + all[i + 1 + c];
+    }
   }
 
 

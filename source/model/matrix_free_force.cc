@@ -63,8 +63,13 @@ namespace sulcus
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int j = 0; j < dim; ++j)
                 F[q][i][j] = grad[i][j][v] + (i == j ? 1. : 0.);
-            JxW[q]     = phi.JxW(q)[v];
-            sums.min_J = std::min(sums.min_J, determinant(F[q]));
+            JxW[q]         = phi.JxW(q)[v];
+            const double J = determinant(F[q]);
+            if (J < sums.min_J)
+            {
+              sums.min_J    = J;
+              sums.min_J_at = mf.get_cell_iterator(b, v)->center();
+            }
           }
           if (!(*law)(first_point[b * lanes + v],
                       n_q,

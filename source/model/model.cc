@@ -6,6 +6,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sulcus/base/input_error.h>
+#include <sulcus/base/mpi_gather.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/model/discretisation.h>
 #include <sulcus/model/model.h>
@@ -13,9 +14,33 @@
 
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace sulcus
 {
+  std::string
+  invalid_state_description(const Assembly &a, const unsigned int dim)
+  {
+    const auto place = [dim](const Point<3> &p)
+    {
+      std::ostringstream s;
+      s << "(";
+      for (unsigned int d = 0; d < dim; ++d)
+        s << (d > 0 ? ", " : "") << p[d];
+      return s.str() + ")";
+    };
+    if (a.crossed)
+      return "the surface went through itself at the vertex "
+             + place(a.crossed_at);
+    if (!(a.min_J <= 0.))
+      return "a non-finite force";
+    std::ostringstream s;
+    s << "det F = " << a.min_J << " <= 0 in the cell at " << place(a.min_J_at);
+    return s.str();
+  }
+
+
+
   template <int dim>
   Model<dim>::Model(ParameterHandler      &prm,
                     const CorticalProfile &profile,
@@ -208,8 +233,10 @@ namespace sulcus
     };
 
     Assembly result;
-    result.min_J        = std::numeric_limits<double>::max();
-    bool point_stresses = matrix_free && tangent == nullptr
+    result.min_J = std::numeric_limits<double>::max();
+    Point<dim> min_J_at, crossed_at;
+    bool       crossed_here   = false;
+    bool       point_stresses = matrix_free && tangent == nullptr
                           && unconstrained == nullptr
                           && !u.has_ghost_elements();
     for (const auto &term : term_list)
@@ -239,6 +266,7 @@ namespace sulcus
       const auto sums = force.apply(u, residual, law);
       result.valid    = sums.valid;
       result.min_J    = sums.min_J;
+      min_J_at        = sums.min_J_at;
     }
     else
       for (const auto &cell : disc->dof_handler.active_cell_iterators())
@@ -253,8 +281,13 @@ namespace sulcus
           fe_values[disp].get_function_values(ghosted_old, state.u_old);
         for (unsigned int q = 0; q < nq; ++q)
         {
-          state.F[q]   = deformation_gradient(grads[q]);
-          result.min_J = std::min(result.min_J, determinant(state.F[q]));
+          state.F[q]     = deformation_gradient(grads[q]);
+          const double J = determinant(state.F[q]);
+          if (J < result.min_J)
+          {
+            result.min_J = J;
+            min_J_at     = cell->center();
+          }
         }
         state.cell        = cell;
         state.first_point = points_.index(cell->active_cell_index(), 0);
@@ -273,12 +306,14 @@ namespace sulcus
       // of the contact search and pairs in a step can be read off.
       TimerOutput::Scope global_scope(timer, "global terms (contact)");
       for (unsigned int k = 0; k < term_list.size(); ++k)
-        if (terms == TermSet::all || !term_list[k]->bounds_its_frequency())
-          result.crossed = !term_list[k]->assemble_global(ghosted,
-                                                          tangent != nullptr,
-                                                          add,
-                                                          energies[k])
-                           || result.crossed;
+        if ((terms == TermSet::all || !term_list[k]->bounds_its_frequency())
+            && !term_list[k]->assemble_global(
+              ghosted, tangent != nullptr, add, energies[k])
+            && !crossed_here)
+        {
+          crossed_here = true;
+          crossed_at   = term_list[k]->refused_at();
+        }
     }
     if (tangent != nullptr)
       tangent->compress(VectorOperation::add);
@@ -288,7 +323,16 @@ namespace sulcus
 
     // Every rank learns whether any rank met det A <= 0.
     const MPI_Comm comm = disc->comm;
-    result.crossed = Utilities::MPI::max(result.crossed ? 1 : 0, comm) == 1;
+    result.crossed      = Utilities::MPI::max(crossed_here ? 1 : 0, comm) == 1;
+    if (result.crossed)
+    {
+      // Where, from a rank that found it.
+      const auto first
+        = Utilities::MPI::min_max_avg(crossed_here ? 0. : 1., comm);
+      broadcast_doubles(comm, &crossed_at[0], dim, first.min_index);
+      for (unsigned int d = 0; d < dim; ++d)
+        result.crossed_at[d] = crossed_at[d];
+    }
     result.valid
       = Utilities::MPI::min(result.valid && !result.crossed ? 1 : 0, comm) == 1;
     Utilities::MPI::sum(energies, comm, energies);
@@ -298,7 +342,18 @@ namespace sulcus
       if (term_list[k]->is_elastic_energy())
         result.energy += energies[k];
     }
-    result.min_J = Utilities::MPI::min(result.min_J, comm);
+    if (result.valid)
+      result.min_J = Utilities::MPI::min(result.min_J, comm);
+    else
+    {
+      // Only a refused state's message needs the place of the smallest
+      // det F: from the rank that has it.
+      const auto extremes = Utilities::MPI::min_max_avg(result.min_J, comm);
+      result.min_J        = extremes.min;
+      broadcast_doubles(comm, &min_J_at[0], dim, extremes.min_index);
+      for (unsigned int d = 0; d < dim; ++d)
+        result.min_J_at[d] = min_J_at[d];
+    }
     result.residual_norm
       = result.valid ? residual.l2_norm() : std::numeric_limits<double>::max();
     if (!std::isfinite(result.residual_norm))

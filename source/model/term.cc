@@ -94,6 +94,15 @@ namespace sulcus
 
 
   template <int dim>
+  Point<dim>
+  Term<dim>::refused_at() const
+  {
+    return Point<dim>();
+  }
+
+
+
+  template <int dim>
   bool
   Term<dim>::assemble_global(const TrilinosWrappers::MPI::Vector &,
                              bool,

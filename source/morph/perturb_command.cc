@@ -5,6 +5,7 @@
 #include <sulcus/morph/command_tools.h>
 #include <sulcus/morph/disk_commands.h>
 #include <sulcus/morph/vertex_field_output.h>
+#include <sulcus/surface/surface_smoothing.h>
 
 #include <algorithm>
 #include <map>
@@ -69,21 +70,10 @@ namespace sulcus
     // Laplacian smoothing with half steps (the umbrella operator), then
     // noise along the vertex normal, a fraction of the mean edge length.
     std::vector<dealii::Point<3>> x = mesh->vertices();
-    for (unsigned int pass = 0, n = cl.integer("--smooth", 0, 0, 1000);
-         pass < n;
-         ++pass)
-    {
-      std::vector<dealii::Point<3>> next = x;
-      for (unsigned int v = 0; v < mesh->n_vertices(); ++v)
-      {
-        const auto [first, last] = mesh->neighbours(v);
-        dealii::Tensor<1, 3> mean;
-        for (auto w = first; w != last; ++w)
-          mean += x[*w] - x[v];
-        next[v] += 0.5 * mean / double(last - first);
-      }
-      x = next;
-    }
+    smooth_vertices(x,
+                    mesh->triangles(),
+                    cl.integer("--smooth", 0, 0, 1000),
+                    Smoothing::laplacian);
     const double noise = cl.number("--noise", 0, 0, 1);
     if (noise > 0)
     {

@@ -76,7 +76,11 @@ namespace sulcus
       surface.write(stem + "final" + ext, fields);
       if (dim == 2 && png)
       {
+        // A later stage runs its own clock from t = 0: the title names
+        // the stage, so that its picture is not read as the run's t.
         std::ostringstream title;
+        if (info.stage > 0)
+          title << "stage " << info.stage + 1 << ",  ";
         title << "t = " << info.t << ",  GI = " << std::setprecision(4)
               << gyrification_index(surface, access.scene);
         if (!surface.write_png(stem + "final.png", title.str()))

@@ -195,9 +195,8 @@ namespace sulcus
       if (!a.valid)
       {
         std::ostringstream s;
-        s << (a.crossed ? "the surface went through itself"
-                        : "det F <= 0 or a non-finite force")
-          << " at t = " << t << " (explicit step " << k << " of " << n << ")";
+        s << invalid_state_description(a, dim) << " at t = " << t
+          << " (explicit step " << k << " of " << n << ")";
         leg.failure = s.str();
         return leg;
       }

@@ -195,11 +195,13 @@ namespace sulcus
     double       alpha    = 1.;
     bool         accepted = false;
     const double norm0    = a.residual_norm;
+    Assembly     last_trial;
     for (unsigned int ls = 0; ls <= prm.max_line_search; ++ls)
     {
       trial = u;
       trial.add(-alpha, update);
       const Assembly b = assemble(trial, ls == 0);
+      last_trial       = b;
       if (b.valid
           && (!prm.line_search
               || b.residual_norm < (1. - 1e-4 * alpha) * norm0))
@@ -218,8 +220,10 @@ namespace sulcus
             << (accepted ? a.residual_norm : -1.) << " (alpha " << alpha
             << ", tol " << tolerance << ")" << std::endl;
     if (!accepted)
-      return "line search found no admissible decrease (det F <= 0 or |R| "
-             "growing)";
+      return "line search found no admissible decrease (the last trial: "
+             + (last_trial.valid ? std::string("|R| grew")
+                                 : invalid_state_description(last_trial, dim))
+             + ")";
     return std::string();
   }
 

@@ -129,7 +129,8 @@ namespace sulcus
       if (!a.valid)
       {
         NewtonResult result;
-        result.failure = "det F <= 0 at the start of the step";
+        result.failure
+          = invalid_state_description(a, dim) + " at the start of the step";
         return result;
       }
     }

@@ -18,7 +18,9 @@
 //     length from the dent's rim, at first order, and its local
 //     gyrification index at the dent's centre to the kernel mean of the
 //     area ratio 1 / cos θ of the dent over the hull's flat face, and does
-//     not depend on how the hull is triangulated (to round-off).
+//     not depend on how the hull is triangulated (to round-off);
+//  8. Taubin smoothing of a rough sphere damps the roughness and keeps the
+//     volume, where Laplacian smoothing of as many passes shrinks it.
 
 #include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
@@ -44,6 +46,7 @@
 #include <sulcus/physics/neo_hookean_growth.h>
 #include <sulcus/refinement/refinement_strategy.h>
 #include <sulcus/refinement/solution_transfer.h>
+#include <sulcus/surface/surface_smoothing.h>
 
 #include <random>
 
@@ -598,6 +601,47 @@ namespace
       last_mean = mean_error;
     }
   }
+
+
+
+  void
+  check_smoothing()
+  {
+    const SurfaceMesh sphere
+      = AnalyticSurface("sphere").mesh(TestMeshKind::regular, 4);
+    const double exact_volume = TriangleMesh(sphere, "sphere").volume();
+    // Radial roughness of ±2 % of the radius, pseudo-random per vertex:
+    // the wavelength of one edge that a voxel surface has.
+    SurfaceMesh rough = sphere;
+    for (unsigned int v = 0; v < rough.vertices.size(); ++v)
+    {
+      const double xi = ((v * 2654435761u) % 1000u) / 500. - 1.;
+      rough.vertices[v] *= 1. + 0.02 * xi;
+    }
+    const auto roughness = [](const std::vector<Point<3>> &x)
+    {
+      double mean = 0., square = 0.;
+      for (const auto &p : x)
+        mean += p.norm() / x.size();
+      for (const auto &p : x)
+        square += std::pow(p.norm() - mean, 2) / x.size();
+      return std::sqrt(square);
+    };
+    const double before = roughness(rough.vertices);
+    for (const Smoothing kind : {Smoothing::taubin, Smoothing::laplacian})
+    {
+      SurfaceMesh smoothed = rough;
+      smooth_vertices(smoothed.vertices, smoothed.triangles, 10, kind);
+      const double ratio = roughness(smoothed.vertices) / before;
+      const double volume
+        = TriangleMesh(smoothed, "smoothed").volume() / exact_volume - 1.;
+      deallog << (kind == Smoothing::taubin ? "Taubin" : "Laplacian")
+              << " smoothing, 10 passes on the rough level-4 sphere: "
+              << "roughness x " << std::setprecision(2) << ratio
+              << ", volume change " << std::setprecision(2) << 100. * volume
+              << " %" << std::setprecision(6) << std::endl;
+    }
+  }
 } // namespace
 
 
@@ -621,4 +665,5 @@ main(int argc, char **argv)
   check_transfer<3>(2);
   check_strategy();
   check_dented_sphere();
+  check_smoothing();
 }

@@ -27,7 +27,9 @@
 //  9. the element frequency that picks the cells mass scaling makes
 //     heavier, against LAPACK and the element eigenvalue theorem;
 // 10. the contact barrier's hand-written stiffness β'' (which bounds the
-//     explicit step) against Sacado's second derivative of its potential.
+//     explicit step) against Sacado's second derivative of its potential;
+// 11. a state that inverts the cells at one vertex is refused, and the
+//     message a cut-back prints names a cell that touches that vertex.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -725,6 +727,40 @@ end
    * beyond it blows up too.
    */
   void
+  check_failure_place()
+  {
+    Setup<2>                      s(disk);
+    TrilinosWrappers::MPI::Vector u, residual;
+    s.disc.reinit_owned(u);
+    s.disc.reinit_owned(residual);
+    // A vertex of an interior cell away from the pinned centre, pushed by
+    // three cell widths: every cell around it turns over.
+    Point<2>                             vertex;
+    double                               width = 0.;
+    std::vector<types::global_dof_index> dofs(s.disc.fe.n_dofs_per_cell());
+    for (const auto &cell : s.disc.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() && !cell->at_boundary()
+          && cell->center().norm() > 0.4)
+      {
+        cell->get_dof_indices(dofs);
+        vertex     = cell->vertex(0);
+        width      = cell->diameter();
+        u[dofs[0]] = 3. * width;
+        break;
+      }
+    u.compress(VectorOperation::insert);
+    const Assembly a = s.model->assemble(u, residual, nullptr);
+    const Point<2> at(a.min_J_at[0], a.min_J_at[1]);
+    deallog << "one vertex pushed through its cells: refused: "
+            << (!a.valid && a.min_J < 0. ? "yes" : "NO")
+            << "; the cell named touches it: "
+            << (at.distance(vertex) < width ? "yes" : "NO") << "; \""
+            << invalid_state_description(a, 2) << "\"" << std::endl;
+  }
+
+
+
+  void
   check_stable_step()
   {
     Setup<2>                      s(disk);
@@ -1084,6 +1120,7 @@ main(int argc, char **argv)
   check_prestrain();
   check_stages();
   check_stable_step();
+  check_failure_place();
   check_element_frequency<2>();
   check_element_frequency<3>();
   check_barrier_stiffness();

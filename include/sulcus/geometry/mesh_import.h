@@ -57,6 +57,8 @@ namespace sulcus
     double               fine_band          = 0.1;
     double               grading            = 0.5;
     double               surface_accuracy   = 0.1;
+    /** Taubin passes over the checked input surface before meshing. */
+    unsigned int smoothing_passes = 0;
     /** Subsection Cortex layers: hexahedra through the cortex. */
     CortexLayerParameters layers;
   };

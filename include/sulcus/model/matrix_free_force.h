@@ -53,7 +53,9 @@ namespace sulcus
     struct Sums
     {
       double min_J = 1e300;
-      bool   valid = true;
+      /** Centre of the cell of min_J. */
+      Point<dim> min_J_at;
+      bool       valid = true;
     };
 
     MatrixFreeForce();

@@ -51,9 +51,23 @@ namespace sulcus
     /** The incremental potential Π of all terms: R is its gradient. */
     double potential = 0.;
     double min_J     = 1.;
+    /**
+     * Centre of the cell of min_J (on every rank) when the state is not
+     * valid: where a state with det F <= 0 failed, for the messages.
+     */
+    Point<3> min_J_at;
+    /** Where the surface went through itself (if crossed). */
+    Point<3> crossed_at;
     /** |R| (2-norm over the unconstrained DoFs). */
     double residual_norm = 0.;
   };
+
+  /**
+   * Why @p a is not valid, for a message: the surface went through
+   * itself, det F <= 0 in the cell at a point, or a non-finite force.
+   */
+  std::string
+  invalid_state_description(const Assembly &a, unsigned int dim);
 
   /**
    * The physics of one stage on its Discretisation: the cortical profile

@@ -204,6 +204,14 @@ namespace sulcus
                     double                              &energy);
 
     /**
+     * Where the last assemble_global() that returned false found the
+     * state inadmissible on this rank (for the message of the step that
+     * is cut back); the origin if the term does not know.
+     */
+    virtual Point<dim>
+    refused_at() const;
+
+    /**
      * The couplings of assemble_global() for the sparsity pattern: sets of
      * DoFs that couple with each other (as the DoFs of a cell do). The
      * pattern is rebuilt when the mesh changes; a term whose set changes

@@ -72,9 +72,14 @@ namespace sulcus
     const Scene<dim>          &scene;
     /** The displacement (owned DoFs). */
     const TrilinosWrappers::MPI::Vector &solution;
-    const std::string                   &output_directory;
-    const ConditionalOStream            &pcout;
-    TimerOutput                         &timer;
+    /**
+     * A copy, not a reference: a continued stage takes this object over
+     * from the stage that made it, and that stage (with its string) is
+     * gone.
+     */
+    const std::string         output_directory;
+    const ConditionalOStream &pcout;
+    TimerOutput              &timer;
     /** Seconds since the run started. */
     const std::function<double()> wall_time;
 

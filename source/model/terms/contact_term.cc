@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <sulcus/base/input_error.h>
+#include <sulcus/base/mpi_gather.h>
 #include <sulcus/model/discretisation.h>
 #include <sulcus/physics/cortical_profile.h>
 #include <sulcus/physics/growth_law.h>
@@ -383,7 +384,11 @@ namespace sulcus
       const double       k     = penalty * K / surface.spacing(s);
       penetration[i]           = -std::numeric_limits<double>::infinity();
       for (const unsigned int f : candidates[i])
-        crossed = crossed || faces_meet(s, f);
+        if (!crossed && faces_meet(s, f))
+        {
+          crossed    = true;
+          crossed_at = surface.position(s);
+        }
       for (const Push &push : pushes(i))
       {
         add_pair(
@@ -520,16 +525,18 @@ namespace sulcus
     }
     // Walls at a rank's border have vertices that another rank owns: each
     // vertex's springs meet where its mass is.
-    std::vector<std::pair<unsigned int, double>> foreign;
+    std::vector<double> foreign;
     for (const auto &[v, stiffness] : local)
       if (!owned(v))
-        foreign.emplace_back(v, stiffness);
-    const auto all_foreign
-      = Utilities::MPI::all_gather(access->discretisation.comm, foreign);
-    for (const auto &list : all_foreign)
-      for (const auto &[v, stiffness] : list)
-        if (owned(v))
-          local[v] = std::max(local[v], stiffness);
+        foreign.insert(foreign.end(), {double(v), stiffness});
+    const std::vector<double> all_foreign
+      = all_gather_doubles(access->discretisation.comm, foreign);
+    for (std::size_t i = 0; i < all_foreign.size(); i += 2)
+    {
+      const auto v = static_cast<unsigned int>(all_foreign[i]);
+      if (owned(v))
+        local[v] = std::max(local[v], all_foreign[i + 1]);
+    }
     for (const auto &[v, stiffness] : local)
       if (owned(v))
         demand(v, stiffness);
@@ -633,10 +640,10 @@ namespace sulcus
       local.insert(local.end(),
                    {double(surface.dof(slaves[i], 0)),
                     std::max(penetration[i], 0.)});
-    for (const auto &part :
-         Utilities::MPI::all_gather(access->discretisation.comm, local))
-      for (std::size_t i = 0; i < part.size(); i += 2)
-        values[static_cast<types::global_dof_index>(part[i])] = part[i + 1];
+    const std::vector<double> all
+      = all_gather_doubles(access->discretisation.comm, local);
+    for (std::size_t i = 0; i < all.size(); i += 2)
+      values[static_cast<types::global_dof_index>(all[i])] = all[i + 1];
     return values;
   }
 } // namespace sulcus

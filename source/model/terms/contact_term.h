@@ -103,6 +103,13 @@ namespace sulcus
                     const AddLocal                      &add,
                     double                              &energy) override;
 
+    /** The slave vertex whose faces went through a candidate face. */
+    Point<dim>
+    refused_at() const override
+    {
+      return crossed_at;
+    }
+
     std::vector<std::vector<types::global_dof_index>>
     coupled_dofs() const override;
 
@@ -358,6 +365,8 @@ namespace sulcus
      * pushes at the last assembly (∞ if none): the barrier's stiffness.
      */
     std::vector<double> edge_gaps;
+    /** Where the last assembly that crossed found it (refused_at()). */
+    Point<dim> crossed_at;
     /** Pairs the sparsity pattern holds (a superset of the candidates). */
     std::set<std::pair<unsigned int, unsigned int>> pattern;
     mutable bool                                    changed = true;
