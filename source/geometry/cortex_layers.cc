@@ -3,6 +3,7 @@
 #include <sulcus/base/input_error.h>
 #include <sulcus/geometry/boundary_ids.h>
 #include <sulcus/geometry/cortex_layers.h>
+#include <sulcus/geometry/local_width.h>
 #include <sulcus/geometry/mesh_quality.h>
 #include <sulcus/geometry/tet_mesh.h>
 
@@ -396,6 +397,61 @@ namespace sulcus
 
 
 
+  namespace
+  {
+    /**
+     * Why no layer fits at @p at: the narrowest slot or thin part of the
+     * input surface within two cells of it (local_width() at the surface
+     * vertices projected onto it), if that is narrower than the cells (the
+     * longest edge of the surface quads there); else the surface is too
+     * sharp there for its cells (a corner) or their mesh folded.
+     */
+    std::string
+    narrowest_near(const std::vector<Point<3>>     &vertices,
+                   const std::vector<BoundaryQuad> &quads,
+                   const SurfaceDistance<3>        &surface,
+                   const Point<3>                  &at)
+    {
+      static constexpr unsigned int cycle[4] = {0, 1, 3, 2};
+      const auto edge = [&](const BoundaryQuad &q, const unsigned int k) {
+        return vertices[q.v[cycle[k]]].distance(
+          vertices[q.v[cycle[(k + 1) % 4]]]);
+      };
+      double size = 0.;
+      for (const auto &q : quads)
+        for (unsigned int k = 0; k < 4; ++k)
+          if (vertices[q.v[cycle[k]]].distance(at) < 2. * edge(q, k))
+            size = std::max(size, edge(q, k));
+      double   narrowest = size;
+      Point<3> where;
+      for (const auto &q : quads)
+        for (const unsigned int v : q.v)
+          if (vertices[v].distance(at) < 2. * size)
+          {
+            const Point<3> x = surface.closest_point(vertices[v]);
+            const double   width
+              = local_width(surface, x, surface.normal_near(x));
+            if (width < narrowest)
+            {
+              narrowest = width;
+              where     = x;
+            }
+          }
+      if (!(narrowest < size))
+        return "no slot or thin part of the surface nearby is narrower "
+               "than its cells of "
+               + format(size, 3)
+               + ": the surface is sharper there than its cells can follow, "
+                 "or their mesh folded";
+      return "the surface there is about " + format(narrowest, 2)
+             + " across a slot or thin part (near " + point_text(where)
+             + "), narrower than its cells of " + format(size, 3)
+             + ", so that the cells across it fold onto each other";
+    }
+  } // namespace
+
+
+
   CortexLayerReport
   insert_cortex_layers(std::vector<Point<3>>           &vertices,
                        std::vector<CellData<3>>        &cells,
@@ -764,15 +820,15 @@ namespace sulcus
       {
         if (!inverted)
           break;
-        throw InputError(layer_path("Depth"),
-                         "shrinking the mesh for cortex layers of depth "
-                           + format(prm.depth, 4)
-                           + " leaves an inverted cell near "
-                           + point_text(inverted_at) + " after "
-                           + std::to_string(max_rounds)
-                           + " rounds of reduced depth: the surface is "
-                             "folded or narrower than its cells there; ask "
-                             "for a smaller depth or surface cell size");
+        throw InputError(
+          layer_path("Depth"),
+          "shrinking the mesh for cortex layers of depth "
+            + format(prm.depth, 4) + " leaves an inverted cell near "
+            + point_text(inverted_at) + " after " + std::to_string(max_rounds)
+            + " rounds of reduced depth: "
+            + narrowest_near(vertices, quads, surface, inverted_at)
+            + "; ask for a smaller surface cell size there "
+              "or smooth the surface (Surface smoothing)");
       }
       // The surface vertices that moved the sheared cells: their own, and
       // those of their inner vertices' closest triangles, and two edges

@@ -20,7 +20,9 @@
 //     area ratio 1 / cos θ of the dent over the hull's flat face, and does
 //     not depend on how the hull is triangulated (to round-off);
 //  8. Taubin smoothing of a rough sphere damps the roughness and keeps the
-//     volume, where Laplacian smoothing of as many passes shrinks it.
+//     volume, where Laplacian smoothing of as many passes shrinks it;
+//  9. the local width of the surface across a slot between two spheres
+//     is the slot's width, and √2 R on the sphere elsewhere.
 
 #include <deal.II/base/function_lib.h>
 #include <deal.II/base/parameter_handler.h>
@@ -33,6 +35,7 @@
 
 #include <sulcus/base/parameter_reader.h>
 #include <sulcus/geometry/initial_refinement.h>
+#include <sulcus/geometry/local_width.h>
 #include <sulcus/geometry/scene.h>
 #include <sulcus/geometry/surface_distance.h>
 #include <sulcus/morph/analytic_surface.h>
@@ -642,6 +645,32 @@ namespace
               << " %" << std::setprecision(6) << std::endl;
     }
   }
+
+
+  void
+  check_local_width()
+  {
+    // Two unit spheres 0.1 apart: a slot whose narrowest part is between
+    // the facing poles (1, 0, 0) and (1.1, 0, 0). At the far pole the
+    // nearest surface facing the other way is its own sphere's equator,
+    // √2 away (less the facets' chordal error).
+    const SurfaceMesh sphere
+      = AnalyticSurface("sphere").mesh(TestMeshKind::regular, 4);
+    std::vector<std::array<Point<3>, 3>> simplices;
+    for (const Point<3> shift : {Point<3>(), Point<3>(2.1, 0., 0.)})
+      for (const auto &t : sphere.triangles)
+        simplices.push_back({{sphere.vertices[t[0]] + shift,
+                              sphere.vertices[t[1]] + shift,
+                              sphere.vertices[t[2]] + shift}});
+    SurfaceDistance<3> surface;
+    surface.reinit(simplices);
+    const Tensor<1, 3> e_x({1., 0., 0.});
+    deallog << "local width of a slot 0.1 wide between two unit spheres: "
+            << local_width(surface, Point<3>(1., 0., 0.), e_x)
+            << ", at the far pole " << std::setprecision(3)
+            << local_width(surface, Point<3>(-1., 0., 0.), -e_x)
+            << " (sqrt 2 = 1.414)" << std::setprecision(6) << std::endl;
+  }
 } // namespace
 
 
@@ -666,4 +695,5 @@ main(int argc, char **argv)
   check_strategy();
   check_dented_sphere();
   check_smoothing();
+  check_local_width();
 }
