@@ -422,15 +422,20 @@ namespace sulcus
 
   template <int dim>
   void
-  Model<dim>::assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const
+  Model<dim>::add_mass_matrix(TrilinosWrappers::SparseMatrix &matrix,
+                              const double                    factor) const
   {
-    mass = 0.;
+    FullMatrix<double> scaled;
     for_each_cell_mass(
       [&](const auto &,
           const FullMatrix<double>                   &m,
           const std::vector<types::global_dof_index> &dofs)
-      { disc->constraints.distribute_local_to_global(m, dofs, mass); });
-    mass.compress(VectorOperation::add);
+      {
+        scaled.copy_from(m);
+        scaled *= factor;
+        disc->constraints.distribute_local_to_global(scaled, dofs, matrix);
+      });
+    matrix.compress(VectorOperation::add);
   }
 
 

@@ -440,6 +440,10 @@ namespace sulcus
          << per_cell(double(model->points().memory_per_point())
                      * model->points().n_points_per_cell()
                      * disc->triangulation.n_locally_owned_active_cells())
+         << " B, matrix-free force "
+         << per_cell(double(model->matrix_free_memory_per_cell())
+                     * disc->triangulation.n_locally_owned_active_cells())
+         << " B, integrator " << per_cell(integrator->memory_consumption())
          << " B; resident " << per_cell(1024. * stats.VmRSS)
          << " B, peak resident " << per_cell(1024. * stats.VmHWM) << " B";
     context.pcout << line.str() << std::endl;

@@ -1,3 +1,4 @@
+#include <deal.II/base/memory_consumption.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
@@ -96,15 +97,7 @@ namespace sulcus
   typename DampedDynamics<dim>::MassScaling
   DampedDynamics<dim>::reinit(const double density, const double scaling_size)
   {
-    for (auto *v : {&mass,
-                    &base_mass,
-                    &inverse_mass,
-                    &inverse_sqrt_mass,
-                    &force,
-                    &base_state,
-                    &base_force,
-                    &spectral_force,
-                    &scratch})
+    for (auto *v : owned_vectors(*this))
       disc.reinit_owned(*v);
     mass_density             = density;
     mass_scaling_size        = scaling_size;
@@ -307,6 +300,18 @@ namespace sulcus
   {
     mass = base_mass;
     update_inverse_mass();
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  DampedDynamics<dim>::memory_consumption() const
+  {
+    std::size_t bytes = MemoryConsumption::memory_consumption(lanczos_start);
+    for (const auto *v : owned_vectors(*this))
+      bytes += v->memory_consumption();
+    return bytes;
   }
 
 

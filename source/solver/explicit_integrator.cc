@@ -431,6 +431,18 @@ namespace sulcus
 
 
 
+  template <int dim>
+  std::size_t
+  ExplicitIntegrator<dim>::memory_consumption() const
+  {
+    std::size_t bytes = dynamics ? dynamics->memory_consumption() : 0;
+    for (const auto *w : {&u, &v, &u_start, &v_start})
+      bytes += w->memory_consumption();
+    return bytes;
+  }
+
+
+
   template class ExplicitIntegrator<2>;
   template class ExplicitIntegrator<3>;
 } // namespace sulcus

@@ -1,3 +1,4 @@
+#include <deal.II/base/memory_consumption.h>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/solver_cg.h>
@@ -102,6 +103,20 @@ namespace sulcus
     list.set("null space: dimension", static_cast<int>(modes.size()));
     list.set("null space: vectors", null_space->Values());
     amg.initialize(matrix, list);
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  LinearSolver<dim>::memory_consumption() const
+  {
+    std::size_t bytes
+      = amg.memory_consumption() + MemoryConsumption::memory_consumption(modes);
+    if (null_space)
+      bytes
+        += sizeof(double) * null_space->MyLength() * null_space->NumVectors();
+    return bytes;
   }
 
 

@@ -51,8 +51,14 @@ namespace sulcus
     tangent.reinit(sparsity);
     if (prm.globalisation == NewtonParameters::Globalisation::energy)
     {
-      mass.reinit(sparsity);
-      model.assemble_mass_matrix(mass);
+      // The mass diagonal sets the scale of the shift; the tangent's storage
+      // holds M for as long as it takes to read it.
+      model.add_mass_matrix(tangent, 1.);
+      mass_diagonal = 0.;
+      for (const auto i : disc.owned_dofs)
+        mass_diagonal += tangent.diag_element(i);
+      mass_diagonal = Utilities::MPI::sum(mass_diagonal, disc.comm);
+      tangent       = 0.;
       minimum_shift = 0.;
     }
     for (auto *v : {&residual, &update, &trial})
@@ -86,6 +92,18 @@ namespace sulcus
   NewtonSolver<dim>::load_state(const CheckpointRecord &record)
   {
     shift = record.number("newton.shift");
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  NewtonSolver<dim>::memory_consumption() const
+  {
+    std::size_t bytes = tangent.memory_consumption();
+    for (const auto *v : {&residual, &update, &trial})
+      bytes += v->memory_consumption();
+    return bytes + (linear_solver ? linear_solver->memory_consumption() : 0);
   }
 
 
@@ -240,14 +258,11 @@ namespace sulcus
     {
       // λ is measured against the ratio of the diagonals of K and M, so
       // that its range does not depend on units or mesh size.
-      double sums[2] = {0., 0.};
+      double stiffness_diagonal = 0.;
       for (const auto i : disc.owned_dofs)
-      {
-        sums[0] += std::abs(tangent.diag_element(i));
-        sums[1] += mass.diag_element(i);
-      }
-      Utilities::MPI::sum(sums, disc.comm, sums);
-      minimum_shift = 1e-4 * sums[0] / sums[1];
+        stiffness_diagonal += std::abs(tangent.diag_element(i));
+      minimum_shift = 1e-4 * Utilities::MPI::sum(stiffness_diagonal, disc.comm)
+                      / mass_diagonal;
     }
     double applied  = 0.;
     accepted_alpha  = 0.;
@@ -270,7 +285,7 @@ namespace sulcus
       }
       if (shift > applied)
       {
-        tangent.add(shift - applied, mass);
+        model.add_mass_matrix(tangent, shift - applied);
         applied = shift;
       }
       double descent = -1.;

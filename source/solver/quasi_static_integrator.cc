@@ -298,6 +298,18 @@ namespace sulcus
 
 
 
+  template <int dim>
+  std::size_t
+  QuasiStaticIntegrator<dim>::memory_consumption() const
+  {
+    std::size_t bytes = newton ? newton->memory_consumption() : 0;
+    for (const auto *v : {&u, &old_solution, &older_solution})
+      bytes += v->memory_consumption();
+    return bytes;
+  }
+
+
+
   template class QuasiStaticIntegrator<2>;
   template class QuasiStaticIntegrator<3>;
 } // namespace sulcus

@@ -159,9 +159,16 @@ namespace sulcus
     void
     make_sparsity_pattern(TrilinosWrappers::SparsityPattern &pattern) const;
 
-    /** The vector mass matrix ∫ N_i N_j δ_ij dV (the energy shift's M). */
+    /**
+     * Add @p factor times the vector mass matrix ∫ N_i N_j δ_ij dV (the
+     * energy shift's M) to @p matrix, which has the tangent's pattern.
+     * Assembled cell by cell each time rather than kept: a second matrix of
+     * the tangent's size would double the largest object of a Newton run,
+     * and the shift that needs it is added a few times per snap.
+     */
     void
-    assemble_mass_matrix(TrilinosWrappers::SparseMatrix &mass) const;
+    add_mass_matrix(TrilinosWrappers::SparseMatrix &matrix,
+                    double                          factor) const;
 
     /**
      * The row sums of that mass matrix (owned DoFs; 0 where the

@@ -6,6 +6,9 @@
 
 #include <sulcus/model/model.h>
 
+#include <array>
+#include <type_traits>
+
 namespace sulcus
 {
   using namespace dealii;
@@ -190,6 +193,10 @@ namespace sulcus
     void
     restore_mass();
 
+    /** Bytes of the masses and work vectors on this rank. */
+    std::size_t
+    memory_consumption() const;
+
   private:
     /**
      * ρ M_L with the mass scaling of each cell into mass, the cells
@@ -251,6 +258,28 @@ namespace sulcus
     /** The residual at base_state of the terms the estimate takes. */
     TrilinosWrappers::MPI::Vector         spectral_force;
     mutable TrilinosWrappers::MPI::Vector scratch;
+
+    /**
+     * The vectors above, for reinit() and memory_consumption() (const
+     * pointers for a const @p self).
+     */
+    template <typename Self>
+    static auto
+    owned_vectors(Self &self)
+    {
+      using Pointer = std::conditional_t<std::is_const_v<Self>,
+                                         const TrilinosWrappers::MPI::Vector *,
+                                         TrilinosWrappers::MPI::Vector *>;
+      return std::array<Pointer, 9>{{&self.mass,
+                                     &self.base_mass,
+                                     &self.inverse_mass,
+                                     &self.inverse_sqrt_mass,
+                                     &self.force,
+                                     &self.base_state,
+                                     &self.base_force,
+                                     &self.spectral_force,
+                                     &self.scratch}};
+    }
   };
 } // namespace sulcus
 

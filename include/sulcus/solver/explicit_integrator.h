@@ -74,6 +74,9 @@ namespace sulcus
     void
     load_state(const CheckpointRecord &record) override;
 
+    std::size_t
+    memory_consumption() const override;
+
   private:
     /** What integrate() did. */
     struct Leg

@@ -63,6 +63,10 @@ namespace sulcus
           double                                tolerance,
           bool                                  definite = false);
 
+    /** Bytes of the preconditioner and its near null space on this rank. */
+    std::size_t
+    memory_consumption() const;
+
   private:
     void
     build_preconditioner(const TrilinosWrappers::SparseMatrix &matrix);

@@ -36,7 +36,7 @@ namespace sulcus
    * (NewtonParameters::Globalisation): backtracking on |R|, descent of the
    * incremental potential with a shifted tangent (K + λM) where K is
    * indefinite, or SUNDIALS KINSOL on the same equations. Owns the tangent,
-   * the mass matrix of the shift, the residual and the linear solver.
+   * the residual and the linear solver.
    */
   template <int dim>
   class NewtonSolver
@@ -74,6 +74,10 @@ namespace sulcus
 
     void
     load_state(const CheckpointRecord &record);
+
+    /** Bytes of the tangent, the work vectors and the linear solver. */
+    std::size_t
+    memory_consumption() const;
 
     /** Assemble at @p u (residual, and the tangent if @p with_matrix). */
     Assembly
@@ -132,15 +136,13 @@ namespace sulcus
                  const Assembly                &start,
                  double                         tolerance);
 
-    NewtonParameters               prm;
-    LinearSolverParameters         linear_prm;
-    const Discretisation<dim>     &disc;
-    Model<dim>                    &model;
-    TimerOutput                   &timer;
-    const ConditionalOStream      &pcout;
-    TrilinosWrappers::SparseMatrix tangent;
-    /** Mass matrix of the shift of the energy globalisation. */
-    TrilinosWrappers::SparseMatrix     mass;
+    NewtonParameters                   prm;
+    LinearSolverParameters             linear_prm;
+    const Discretisation<dim>         &disc;
+    Model<dim>                        &model;
+    TimerOutput                       &timer;
+    const ConditionalOStream          &pcout;
+    TrilinosWrappers::SparseMatrix     tangent;
     TrilinosWrappers::MPI::Vector      residual;
     TrilinosWrappers::MPI::Vector      update;
     TrilinosWrappers::MPI::Vector      trial;
@@ -150,6 +152,8 @@ namespace sulcus
     double shift = 0.;
     /** Smallest nonzero λ: 1e-4 of the ratio of mean diagonals of K, M. */
     double minimum_shift = 0.;
+    /** Sum of the diagonal of the mass matrix M of the shift. */
+    double mass_diagonal = 0.;
     /**
      * The last energy update, for the verbose trace: the step length taken
      * and the trials refused as inadmissible (det F <= 0, a crossing).

@@ -62,6 +62,9 @@ namespace sulcus
     void
     load_state(const CheckpointRecord &record) override;
 
+    std::size_t
+    memory_consumption() const override;
+
   private:
     /**
      * Newton at time @p t for a step of length @p step from old_solution:

@@ -162,6 +162,14 @@ namespace sulcus
     virtual void
     load_state(const CheckpointRecord &record)
       = 0;
+
+    /**
+     * Bytes this rank's integrator holds: its vectors, matrices and
+     * preconditioner (for the memory report, which sets them against the
+     * mesh's).
+     */
+    virtual std::size_t
+    memory_consumption() const = 0;
   };
 } // namespace sulcus
 
