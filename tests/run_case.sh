@@ -44,7 +44,7 @@
 #               the date deal.II writes into them), .h5 files as the list
 #               of their datasets and shapes (h5ls -r)
 # The output holds the exit code, the error line (with the directory of the
-# case removed), and statistics.csv with numbers rounded to 9 significant
+# case removed and that of the brain data written as ${SULCUS_DATA_DIR}), and statistics.csv with numbers rounded to 9 significant
 # digits and |x| < 1e-10 written as 0, so that it is deterministic.
 exe="$1"
 prm="$2"
@@ -130,6 +130,14 @@ fi
 code=$?
 
 dir=$(dirname "$prm")/
+# The directories of the case and of the brain data, which name the machine.
+strip_dirs() {
+  if [ -n "$SULCUS_DATA_DIR" ]; then
+    sed -e "s|$dir||g" -e "s|$SULCUS_DATA_DIR/|\${SULCUS_DATA_DIR}/|g"
+  else
+    sed "s|$dir||g"
+  fi
+}
 {
   echo "exit code $code"
   if [ -n "$restart" ]; then
@@ -162,9 +170,9 @@ dir=$(dirname "$prm")/
       diff straight.csv resumed.csv | head -n 20
     fi
   fi
-  grep '^sulcus: error:' screen.log | sed "s|$dir||g"
+  grep '^sulcus: error:' screen.log | strip_dirs
   if [ -n "$screen" ]; then
-    grep -E "$screen" screen.log | grep -v 'timing' | sed "s|$dir||g"
+    grep -E "$screen" screen.log | grep -v 'timing' | strip_dirs
   fi
   if [ -f results/statistics.csv ]; then
     awk -F, -v want="$columns" -v scale="$scale" -v bound="$bound" '

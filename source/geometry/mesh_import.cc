@@ -332,7 +332,20 @@ namespace sulcus
       }
       const double read_seconds = seconds_since(start);
       start                     = Clock::now();
-      tets = tetrahedralise(surface.vertices, surface.triangles, sizes);
+      try
+      {
+        tets = tetrahedralise(surface.vertices, surface.triangles, sizes);
+      }
+      catch (const MesherFailure &e)
+      {
+        throw InputError(
+          prm.file,
+          0,
+          "the tetrahedral mesher (CGAL Mesh_3) gave up on this surface: "
+            + std::string(e.what())
+            + "; a slightly different 'Surface cell size' or 'Symmetry "
+              "plane position' moves its points off such a spot");
+      }
       orient_tetrahedra(tets, prm.file);
       report.push_back("timing: read and checked in " + format(read_seconds, 3)
                        + " s, tetrahedralised in "

@@ -14,7 +14,10 @@
 #include <CGAL/make_mesh_3.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <iostream>
 #include <map>
+#include <sstream>
 
 namespace sulcus
 {
@@ -102,6 +105,35 @@ namespace sulcus
       const SurfaceDistance<3> &distance;
       const TetMesherSizes     &sizes;
     };
+
+    /**
+     * Sends what is written to a stream into a buffer until release() or
+     * the end of the scope, whichever comes first.
+     */
+    class HeldStream
+    {
+    public:
+      HeldStream(std::ostream &stream, std::ostringstream &buffer)
+          : stream(stream)
+          , original(stream.rdbuf(buffer.rdbuf()))
+      {
+      }
+
+      ~HeldStream()
+      {
+        release();
+      }
+
+      void
+      release() const
+      {
+        stream.rdbuf(original);
+      }
+
+    private:
+      std::ostream   &stream;
+      std::streambuf *original;
+    };
   } // namespace
 
 
@@ -142,13 +174,42 @@ namespace sulcus
     // dihedral angle as far as possible within the time limit). ODT
     // smoothing before them was tried: it doubled the meshing time and left
     // the worst hexahedron as bad (scaled Jacobian 0.035 against 0.046).
-    const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(
-      domain,
-      criteria,
-      params::manifold(),
-      params::no_odt(),
-      params::perturb(params::time_limit = 20., params::sliver_bound = 0.),
-      params::exude(params::time_limit = 20., params::sliver_bound = 0.));
+    const C3t3 c3t3 = [&]
+    {
+      // Where an assertion fails, CGAL announces the dump files it writes on
+      // std::clog; that line is held back so that the error stays one line.
+      std::ostringstream held;
+      const HeldStream   hold(std::clog, held);
+      try
+      {
+        C3t3 result = CGAL::make_mesh_3<C3t3>(
+          domain,
+          criteria,
+          params::manifold(),
+          params::no_odt(),
+          params::perturb(params::time_limit = 20., params::sliver_bound = 0.),
+          params::exude(params::time_limit = 20., params::sliver_bound = 0.));
+        hold.release();
+        std::clog << held.str();
+        return result;
+      }
+      catch (const CGAL::Failure_exception &e)
+      {
+        hold.release();
+        // CGAL's what() spans several lines (file, line, expression); its
+        // explanation says what went wrong.
+        std::string explanation
+          = e.message().empty() ? e.expression() : e.message();
+        std::replace(explanation.begin(), explanation.end(), '\n', ' ');
+        while (!explanation.empty()
+               && (explanation.back() == ' ' || explanation.back() == '.'))
+          explanation.pop_back();
+        if (std::filesystem::exists("dump-bug.mesh"))
+          explanation += " (CGAL wrote its dump-bug.* files into the working "
+                         "directory)";
+        throw MesherFailure(explanation);
+      }
+    }();
 
     TetMesh                               mesh;
     std::map<Tr::Vertex_handle, unsigned> number;

@@ -6,6 +6,8 @@
 #include <sulcus/geometry/tet_mesh.h>
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sulcus
@@ -40,12 +42,28 @@ namespace sulcus
   };
 
   /**
+   * Mesh_3 gave up on a surface (one of its assertions failed: e.g. a
+   * point it protects lies on the surface already, as where a cut plane
+   * grazes a narrow slot). what() is CGAL's explanation; the caller knows
+   * the file and turns it into an input error.
+   */
+  class MesherFailure : public std::runtime_error
+  {
+  public:
+    explicit MesherFailure(const std::string &explanation)
+        : std::runtime_error(explanation)
+    {
+    }
+  };
+
+  /**
    * Fill a closed, oriented, self-intersection free triangle surface with
    * graded tetrahedra (CGAL Mesh_3 on a polyhedral domain, followed by
    * sliver perturbation and exudation, which matter because each sliver
    * would become four flat hexahedra). The boundary of the result is a new
    * triangulation of the input surface, its vertices on the input
    * triangles. The result is deterministic (CGAL's default random seed).
+   * Throws MesherFailure where Mesh_3 stops.
    */
   TetMesh
   tetrahedralise(const std::vector<Point<3>>                    &vertices,
