@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """Compares the stages of sulcus runs with the real surfaces of the same age.
 
-    compare.py MORPH OUT_DIR RUN_DIR TARGET [TARGET ...]
+    compare.py MORPH OUT_DIR RUN_DIR [--surfaces S1,S2,...] TARGET [TARGET ...]
 
 MORPH is the sulcus-morph executable, RUN_DIR a sulcus output folder of a
 staged run: stage 1's final surface is RUN_DIR/surface-final.ply, stage k's
 RUN_DIR/stage-k/surface-final.ply (doc/architecture.md, "Stages"); TARGET k
-is the real surface to compare stage k with. For each stage it writes a row
+is the real surface to compare stage k with. With --surfaces, surface k is
+S_k inside RUN_DIR instead (a continuous run compared at its output
+steps: "surface-00001.ply,surface-final.ply"), and the rows and pictures
+are numbered by k. For each stage it writes a row
 of OUT_DIR/comparison.csv (appended; the run is named by its folder):
 GI, the SI histogram peaks and class fractions of the simulated and the
 real surface, and their similarity on disk maps (s_p1, s_p2, s_inf, r and
@@ -22,14 +25,31 @@ import sys
 CLASSES = ["sulcal_pit", "sulcal_saddle", "saddle", "gyral_saddle", "gyral_node"]
 
 
-def morph(exe, *arguments):
-    """The JSON sulcus-morph prints for the arguments (exit on failure)."""
+def morph(exe, *arguments, exit_on_failure=True):
+    """The JSON sulcus-morph prints for the arguments (exit on failure, or
+    None if not exit_on_failure)."""
     run = subprocess.run([exe, *arguments, "--json"], capture_output=True,
                          text=True)
     if run.returncode != 0:
+        if not exit_on_failure:
+            return None
         sys.exit("compare.py: sulcus-morph %s failed: %s"
                  % (" ".join(arguments), run.stderr.strip()))
     return json.loads(run.stdout)
+
+
+def similarity(exe, surface, target):
+    """sulcus-morph similarity with its default disk map, and where that map
+    folds triangles over, with the harmonic and then the Tutte map (a
+    bijection onto the disk by construction); returns the result and the
+    map used."""
+    for choice in [[], ["--map", "harmonic"]]:
+        s = morph(exe, "similarity", surface, target, "--repair", *choice,
+                  exit_on_failure=False)
+        if s is not None:
+            return s, choice[1] if choice else "default"
+    return morph(exe, "similarity", surface, target, "--repair", "--map",
+                 "tutte"), "tutte"
 
 
 def picture(exe, surface, png):
@@ -54,12 +74,23 @@ def main():
         sys.exit(__doc__)
     exe, out, run_dir, targets = sys.argv[1], sys.argv[2], sys.argv[3], \
         sys.argv[4:]
+    chosen = None
+    if targets[0] == "--surfaces":
+        chosen = targets[1].split(",")
+        targets = targets[2:]
+        if len(chosen) != len(targets):
+            sys.exit("compare.py: %d surfaces for %d targets"
+                     % (len(chosen), len(targets)))
     os.makedirs(out, exist_ok=True)
     name = os.path.basename(os.path.normpath(run_dir))
     rows = []
     for k, target in enumerate(targets, start=1):
-        folder = run_dir if k == 1 else os.path.join(run_dir, "stage-%d" % k)
-        surface = os.path.join(folder, "surface-final.ply")
+        if chosen:
+            surface = os.path.join(run_dir, chosen[k - 1])
+        else:
+            folder = run_dir if k == 1 else os.path.join(run_dir,
+                                                         "stage-%d" % k)
+            surface = os.path.join(folder, "surface-final.ply")
         if not os.path.exists(surface):
             sys.exit("compare.py: %s: no such surface (stage %d of %s)"
                      % (surface, k, run_dir))
@@ -71,7 +102,7 @@ def main():
                                                  "--repair")))
         row.update(surface_columns("real_", morph(exe, "stats", target,
                                                   "--repair")))
-        s = morph(exe, "similarity", surface, target, "--repair")
+        s, row["disk_map"] = similarity(exe, surface, target)
         for key in ["s_p1", "s_p2", "s_pinf", "r", "distribution_distance"]:
             row[key] = s[key]
         for key in ["s_p1", "s_p2"]:

@@ -1,27 +1,46 @@
 #!/bin/sh
-# The step-wise macaque (parameter_files/macaque_stepwise.prm) and its
-# comparison with the real later brains: stage 1 (G85 grown) against G110,
-# stage 2 (G110 grown) against G135 (compare.py). Hours on 2 cores at the
-# shipped resolution; END shortens both stages (e.g. 0.04 for a check of
-# the pipeline).
+# The macaque grown step-wise (parameter_files/macaque_stepwise.prm: G85
+# for one interval, then the G110 MRI stress free for another) and
+# continuously (macaque_continuous.prm: G85 through both intervals), and
+# their comparison with the real later brains (compare.py): the end of
+# each step-wise stage and the continuous run at the end of each interval
+# against G110 and G135. INTERVAL (the files' own: 0.17) is the clock time
+# of one interval; a small one (e.g. 0.04) checks the pipeline. MODELS
+# selects the runs ("stepwise continuous"). The run folders and logs stay
+# in runs/ (not committed); comparison.csv and the pictures are the results.
 #
-#   benchmarks/staged_comparison/run.sh [BUILD_DIR] [DATA_DIR] [END] [RANKS]
+#   benchmarks/staged_comparison/run.sh [BUILD_DIR] [DATA_DIR] [INTERVAL] [RANKS]
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
 data=${2:-$here/../../../shared/data}
-end=${3:-1}
+interval=${3:-0.17}
 ranks=${4:-2}
+models=${MODELS:-stepwise continuous}
 work=$here/runs
 mkdir -p "$work"
-# The scene with both end times set to END.
-sed -e "s/^  set End time     = 1$/  set End time     = $end/" \
-    -e "s/^    set Thickness = 0.1 - 0.095\*t$/&\n  end\n  subsection Time integration\n    set End time = $end/" \
-    "$here/../../parameter_files/macaque_stepwise.prm" > "$work/macaque_stepwise.prm"
-SULCUS_DATA_DIR=$data mpirun -np "$ranks" "$build/sulcus" \
-  --output-dir "$work/macaque_stepwise" "$work/macaque_stepwise.prm" \
-  > "$work/macaque_stepwise.log"
-rm -f "$here/comparison.csv"
-python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
-  "$work/macaque_stepwise" "$data/yin2025/MacaqueR_G110.ply" \
-  "$data/yin2025/MacaqueR_G135.ply"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+g110=$data/yin2025/MacaqueR_G110.ply
+g135=$data/yin2025/MacaqueR_G135.ply
+for model in $models; do
+  end=$interval
+  [ "$model" = continuous ] && end=$(awk -v i="$interval" 'BEGIN { print 2 * i }')
+  sed -e "s/^\(  set End time *=\).*/\1 $end/" \
+      -e "s/^\(  set Interval *=\).*/\1 $interval/" \
+      "$here/../../parameter_files/macaque_$model.prm" > "$work/macaque_$model.prm"
+  start=$(date +%s)
+  SULCUS_DATA_DIR=$data mpirun -np "$ranks" "$build/sulcus" \
+    --output-dir "$work/macaque_$model" "$work/macaque_$model.prm" \
+    > "$work/macaque_$model.log" 2>&1
+  echo "macaque_$model: $(($(date +%s) - start)) s" | tee "$work/macaque_$model.time"
+  # The rows of this model replace those of its last run.
+  [ -f "$here/comparison.csv" ] && sed -i "/^macaque_$model,/d" "$here/comparison.csv"
+  if [ "$model" = continuous ]; then
+    python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
+      "$work/macaque_$model" --surfaces surface-00001.ply,surface-final.ply \
+      "$g110" "$g135"
+  else
+    python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
+      "$work/macaque_$model" "$g110" "$g135"
+  fi
+done
