@@ -13,11 +13,14 @@
 # wall time, summed peak, peak per cell and per DoF, the increment per
 # cell between consecutive sizes (what a cell costs beyond the program's
 # fixed footprint of libraries and buffers), and the per-cell memory of
-# the triangulation, the DoF handler, the constraints and the material
-# points from the run's last "memory:" line.
+# the triangulation, the DoF handler, the constraints, the material
+# points, the matrix-free force data and the time integrator (its vectors,
+# matrices and preconditioner) from the run's last "memory:" line. CASES
+# picks the runs, RESULTS names the table (default results.csv).
 # doc/benchmarks.md, "Memory per cell", reads it.
 #
-#   [CASES="quasi_static explicit mesh_only"] benchmarks/memory/run.sh [BUILD_DIR] [NP]
+#   [CASES="quasi_static explicit mesh_only"] [RESULTS=results.csv] \
+#     benchmarks/memory/run.sh [BUILD_DIR] [NP]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -34,9 +37,10 @@ explicit_sizes="3 2
 4 2
 5 1"
 cases=${CASES:-quasi_static explicit mesh_only}
+results=$here/${RESULTS:-results.csv}
 
-echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell,triangulation_bytes_per_cell,dof_handler_bytes_per_cell,constraints_bytes_per_cell,material_points_bytes_per_cell" \
-  > "$here/results.csv"
+echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell,triangulation_bytes_per_cell,dof_handler_bytes_per_cell,constraints_bytes_per_cell,material_points_bytes_per_cell,matrix_free_bytes_per_cell,integrator_bytes_per_cell" \
+  > "$results"
 for case in $cases; do
   prm=ellipsoid_3d.prm
   how="--stop-after-step 1"
@@ -67,13 +71,13 @@ for case in $cases; do
     # structures from its last "memory:" line.
     cells=$(sed -n 's/^sulcus: .* \([0-9]*\) cells, \([0-9]*\) dofs.*/\1,\2/p' "$work/log" | tail -n 1)
     parts=$(grep '^memory:' "$work/log" | tail -n 1 |
-            sed 's/.*triangulation \([0-9]*\) B, DoF handler \([0-9]*\) B, constraints \([0-9]*\) B, material points \([0-9]*\) B.*/\1,\2,\3,\4/')
+            sed 's/.*triangulation \([0-9]*\) B, DoF handler \([0-9]*\) B, constraints \([0-9]*\) B, material points \([0-9]*\) B, matrix-free force \([0-9]*\) B, integrator \([0-9]*\) B.*/\1,\2,\3,\4,\5,\6/')
     n=${cells%,*}
     bytes=$((kb * 1024))
     inc=""
     [ -n "$last_cells" ] && inc=$(( (bytes - last_bytes) / (n - last_cells) ))
     echo "$case,$g,$c,$cells,$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }'),$((kb / 1024)),$((bytes / n)),$(awk -v b="$bytes" -v d="${cells#*,}" 'BEGIN { printf "%d", b / d }'),$inc,$parts" \
-      | tee -a "$here/results.csv"
+      | tee -a "$results"
     last_cells=$n
     last_bytes=$bytes
   done
