@@ -163,8 +163,9 @@ namespace sulcus
      * Add @p factor times the vector mass matrix ∫ N_i N_j δ_ij dV (the
      * energy shift's M) to @p matrix, which has the tangent's pattern.
      * Assembled cell by cell each time rather than kept: a second matrix of
-     * the tangent's size would double the largest object of a Newton run,
-     * and the shift that needs it is added a few times per snap.
+     * the tangent's pattern cost 1.7 kB per cell, about half the tangent
+     * (doc/benchmarks.md, "Memory per cell"), and the shift that needs it is
+     * added a few times per snap.
      */
     void
     add_mass_matrix(TrilinosWrappers::SparseMatrix &matrix,
