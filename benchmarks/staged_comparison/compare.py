@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares the stages of sulcus runs with the real surfaces of the same age.
 
-    compare.py MORPH OUT_DIR RUN_DIR [--surfaces S1,S2,...] TARGET [TARGET ...]
+    compare.py MORPH OUT_DIR RUN_DIR [--name N] [--surfaces S1,S2,...]
+               TARGET [TARGET ...]
 
 MORPH is the sulcus-morph executable, RUN_DIR a sulcus output folder of a
 staged run: stage 1's final surface is RUN_DIR/surface-final.ply, stage k's
@@ -10,7 +11,8 @@ is the real surface to compare stage k with. With --surfaces, surface k is
 S_k inside RUN_DIR instead (a continuous run compared at its output
 steps: "surface-00001.ply,surface-final.ply"), and the rows and pictures
 are numbered by k. For each stage it writes a row
-of OUT_DIR/comparison.csv (appended; the run is named by its folder):
+of OUT_DIR/comparison.csv (appended; the run is named by its folder, or
+by N):
 GI, the SI histogram peaks and class fractions of the simulated and the
 real surface, and their similarity on disk maps (s_p1, s_p2, s_inf, r and
 the distribution distance) with the spin-test null (z and p of s_p1 and
@@ -22,6 +24,8 @@ import os
 import subprocess
 import sys
 
+# Spin-test rotations: with N of them the smallest p-value is 1/(N + 1).
+NULL_SAMPLES = "200"
 CLASSES = ["sulcal_pit", "sulcal_saddle", "saddle", "gyral_saddle", "gyral_node"]
 
 
@@ -44,12 +48,13 @@ def similarity(exe, surface, target):
     bijection onto the disk by construction); returns the result and the
     map used."""
     for choice in [[], ["--map", "harmonic"]]:
-        s = morph(exe, "similarity", surface, target, "--repair", *choice,
+        s = morph(exe, "similarity", surface, target, "--repair",
+                  "--null-samples", NULL_SAMPLES, *choice,
                   exit_on_failure=False)
         if s is not None:
             return s, choice[1] if choice else "default"
-    return morph(exe, "similarity", surface, target, "--repair", "--map",
-                 "tutte"), "tutte"
+    return morph(exe, "similarity", surface, target, "--repair",
+                 "--null-samples", NULL_SAMPLES, "--map", "tutte"), "tutte"
 
 
 def picture(exe, surface, png):
@@ -75,14 +80,17 @@ def main():
     exe, out, run_dir, targets = sys.argv[1], sys.argv[2], sys.argv[3], \
         sys.argv[4:]
     chosen = None
-    if targets[0] == "--surfaces":
-        chosen = targets[1].split(",")
-        targets = targets[2:]
-        if len(chosen) != len(targets):
-            sys.exit("compare.py: %d surfaces for %d targets"
-                     % (len(chosen), len(targets)))
-    os.makedirs(out, exist_ok=True)
     name = os.path.basename(os.path.normpath(run_dir))
+    while len(targets) > 1 and targets[0] in ("--surfaces", "--name"):
+        if targets[0] == "--name":
+            name = targets[1]
+        else:
+            chosen = targets[1].split(",")
+        targets = targets[2:]
+    if chosen and len(chosen) != len(targets):
+        sys.exit("compare.py: %d surfaces for %d targets"
+                 % (len(chosen), len(targets)))
+    os.makedirs(out, exist_ok=True)
     rows = []
     for k, target in enumerate(targets, start=1):
         if chosen:

@@ -6,8 +6,11 @@
 # each step-wise stage and the continuous run at the end of each interval
 # against G110 and G135. INTERVAL (the files' own: 0.17) is the clock time
 # of one interval; a small one (e.g. 0.04) checks the pipeline. MODELS
-# selects the runs ("stepwise continuous"). The run folders and logs stay
-# in runs/ (not committed); comparison.csv and the pictures are the results.
+# selects the runs ("stepwise continuous unchanged"; "unchanged" runs
+# nothing and compares each real brain with the next, G85 with G110 and
+# G110 with G135: the score of a model that does not grow). The run
+# folders and logs stay in runs/ (not committed); comparison.csv and the
+# pictures are the results.
 #
 #   benchmarks/staged_comparison/run.sh [BUILD_DIR] [DATA_DIR] [INTERVAL] [RANKS]
 set -e
@@ -16,13 +19,21 @@ build=${1:-$here/../../build}
 data=${2:-$here/../../../shared/data}
 interval=${3:-0.17}
 ranks=${4:-2}
-models=${MODELS:-stepwise continuous}
+models=${MODELS:-stepwise continuous unchanged}
 work=$here/runs
 mkdir -p "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 g110=$data/yin2025/MacaqueR_G110.ply
 g135=$data/yin2025/MacaqueR_G135.ply
 for model in $models; do
+  # The rows of this model replace those of its last run.
+  [ -f "$here/comparison.csv" ] && sed -i "/^macaque_$model,/d" "$here/comparison.csv"
+  if [ "$model" = unchanged ]; then
+    python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
+      "$data/yin2025" --name macaque_unchanged \
+      --surfaces MacaqueR_G85.ply,MacaqueR_G110.ply "$g110" "$g135"
+    continue
+  fi
   end=$interval
   [ "$model" = continuous ] && end=$(awk -v i="$interval" 'BEGIN { print 2 * i }')
   sed -e "s/^\(  set End time *=\).*/\1 $end/" \
@@ -33,8 +44,6 @@ for model in $models; do
     --output-dir "$work/macaque_$model" "$work/macaque_$model.prm" \
     > "$work/macaque_$model.log" 2>&1
   echo "macaque_$model: $(($(date +%s) - start)) s" | tee "$work/macaque_$model.time"
-  # The rows of this model replace those of its last run.
-  [ -f "$here/comparison.csv" ] && sed -i "/^macaque_$model,/d" "$here/comparison.csv"
   if [ "$model" = continuous ]; then
     python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
       "$work/macaque_$model" --surfaces surface-00001.ply,surface-final.ply \
