@@ -10,7 +10,10 @@
 # nothing and compares each real brain with the next, G85 with G110 and
 # G110 with G135: the score of a model that does not grow). The run
 # folders and logs stay in runs/ (not committed); comparison.csv and the
-# pictures are the results.
+# pictures are the results. SECOND sets the clock of the second interval
+# apart from the first (the step-wise stage 2's duration, the continuous
+# run's time after the first interval), and TAG, appended to the names of
+# the runs and rows, keeps such a study apart from the shipped one.
 #
 #   benchmarks/staged_comparison/run.sh [BUILD_DIR] [DATA_DIR] [INTERVAL] [RANKS]
 set -e
@@ -20,6 +23,8 @@ data=${2:-$here/../../../shared/data}
 interval=${3:-0.17}
 ranks=${4:-2}
 models=${MODELS:-stepwise continuous unchanged}
+second=${SECOND:-$interval}
+tag=${TAG:-}
 work=$here/runs
 mkdir -p "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -27,29 +32,32 @@ g110=$data/yin2025/MacaqueR_G110.ply
 g135=$data/yin2025/MacaqueR_G135.ply
 for model in $models; do
   # The rows of this model replace those of its last run.
-  [ -f "$here/comparison.csv" ] && sed -i "/^macaque_$model,/d" "$here/comparison.csv"
+  name=macaque_$model$tag
+  [ -f "$here/comparison.csv" ] && sed -i "/^$name,/d" "$here/comparison.csv"
   if [ "$model" = unchanged ]; then
     python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
-      "$data/yin2025" --name macaque_unchanged \
+      "$data/yin2025" --name "$name" \
       --surfaces MacaqueR_G85.ply,MacaqueR_G110.ply "$g110" "$g135"
     continue
   fi
   end=$interval
-  [ "$model" = continuous ] && end=$(awk -v i="$interval" 'BEGIN { print 2 * i }')
+  [ "$model" = continuous ] && end=$(awk -v i="$interval" -v s="$second" 'BEGIN { print i + s }')
+  # The stage 2 block gets its own end time (its lines are indented
+  # further, so the first expression leaves them alone).
   sed -e "s/^\(  set End time *=\).*/\1 $end/" \
       -e "s/^\(  set Interval *=\).*/\1 $interval/" \
-      "$here/../../parameter_files/macaque_$model.prm" > "$work/macaque_$model.prm"
+      -e "s/^\(  set Registration *=.*\)$/\1\n  subsection Time integration\n    set End time = $second\n  end/" \
+      "$here/../../parameter_files/macaque_$model.prm" > "$work/$name.prm"
   start=$(date +%s)
   SULCUS_DATA_DIR=$data mpirun -np "$ranks" "$build/sulcus" \
-    --output-dir "$work/macaque_$model" "$work/macaque_$model.prm" \
-    > "$work/macaque_$model.log" 2>&1
-  echo "macaque_$model: $(($(date +%s) - start)) s" | tee "$work/macaque_$model.time"
+    --output-dir "$work/$name" "$work/$name.prm" > "$work/$name.log" 2>&1
+  echo "$name: $(($(date +%s) - start)) s" | tee "$work/$name.time"
   if [ "$model" = continuous ]; then
     python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
-      "$work/macaque_$model" --surfaces surface-00001.ply,surface-final.ply \
+      "$work/$name" --surfaces surface-00001.ply,surface-final.ply \
       "$g110" "$g135"
   else
     python3 "$here/compare.py" "$build/sulcus-morph" "$here" \
-      "$work/macaque_$model" "$g110" "$g135"
+      "$work/$name" "$g110" "$g135"
   fi
 done
