@@ -107,7 +107,7 @@ namespace sulcus
 
   template <int dim>
   void
-  Model<dim>::reinit()
+  Model<dim>::reinit(const bool mesh_changed)
   {
     {
       TimerOutput::Scope scope(timer, "distance to surface");
@@ -121,7 +121,8 @@ namespace sulcus
     disc->reinit_ghosted(ghosted);
     disc->reinit_ghosted(ghosted_old);
     // Built again by the first matrix-free pass on the new mesh.
-    force.clear();
+    if (mesh_changed)
+      force.clear();
     for (auto &term : term_list)
       term->reinit();
   }

@@ -687,9 +687,10 @@ namespace sulcus
     state.potential     = record.number("stage.potential");
     state.min_J         = record.number("stage.min_J");
     state.residual_norm = record.number("stage.residual_norm");
-    // The mesh is unchanged: the points keep their pre-strain.
+    // The mesh is unchanged: the points keep their pre-strain, the
+    // matrix-free force its data.
     std::vector<Tensor<2, dim>> prestrain = model->points().prestrains();
-    model->reinit();
+    model->reinit(false);
     model->points().set_prestrain(std::move(prestrain));
     integrator->reinit();
     model->set_time(t, 0.);

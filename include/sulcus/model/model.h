@@ -109,10 +109,14 @@ namespace sulcus
 
     /**
      * The mesh changed: material points, scratch vectors and terms; the
-     * time must be set again.
+     * time must be set again. With @p mesh_changed false (a checkpoint's
+     * state restored onto the mesh it was saved from) the matrix-free
+     * force data, which depends on the mesh alone, is kept: otherwise every
+     * checkpoint would rebuild it, and the memory report after one would
+     * not count it.
      */
     void
-    reinit();
+    reinit(bool mesh_changed = true);
 
     /**
      * Move everything time dependent to @p t for a step of length @p dt:
