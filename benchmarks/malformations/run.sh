@@ -39,7 +39,6 @@ for case in $cases; do
       -e "s/set Thickness = .*/set Thickness = $h0 - $slope*t/" \
       -e "s/^subsection Time integration$/&\n  set End time     = $end/" \
       "$top/parameter_files/default.prm" > "$dir/case.prm"
-  echo "$h0 $slope" > "$dir/thickness.txt"
   start=$(date +%s)
   status=0
   mpirun -np "$ranks" "$build/sulcus" --output-dir "$dir/out" "$dir/case.prm" \

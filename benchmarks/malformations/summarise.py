@@ -18,6 +18,7 @@ spacing_over_h that spacing in units of h(t).
 import csv
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -55,8 +56,10 @@ def dominant_mode(points, samples=2048, highest=256):
 def rows_of(directory):
     with open(os.path.join(directory, "run.txt")) as f:
         status, wall = f.read().split()
-    with open(os.path.join(directory, "thickness.txt")) as f:
-        h0, slope = (float(v) for v in f.read().split())
+    # h(t) = h0 - slope t, as run.sh wrote it into the case's parameters.
+    with open(os.path.join(directory, "case.prm")) as f:
+        h0, slope = (float(v) for v in re.search(
+            r"set Thickness = ([0-9.]+) - ([0-9.]+)\*t", f.read()).groups())
     out = os.path.join(directory, "out")
     with open(os.path.join(out, "statistics.csv")) as f:
         stats = list(csv.DictReader(f))
