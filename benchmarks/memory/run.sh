@@ -7,9 +7,11 @@
 # the mesh costs by itself), on NP ranks: every rank runs under
 # /usr/bin/time, and the peaks of the ranks are summed. A quasi-static run
 # takes its first step (Newton with CG + ML AMG; one tangent, its
-# preconditioner and the solves); an explicit run two reported steps
-# (about 20 leapfrog steps and a Lanczos estimate, with self-contact). No
-# solution output. Writes results.csv: case, refinements, cells, DoFs,
+# preconditioner and the solves) and stops with a checkpoint
+# (--stop-after-step); an explicit run two reported steps (about 20
+# leapfrog steps and a Lanczos estimate, with self-contact) to its end
+# time without a checkpoint (`explicit`), or stops after them with one
+# (`explicit_checkpoint`: the save's buffers on top). No solution output. Writes results.csv: case, refinements, cells, DoFs,
 # wall time, summed peak, peak per cell and per DoF, the increment per
 # cell between consecutive sizes (what a cell costs beyond the program's
 # fixed footprint of libraries and buffers), and the per-cell memory of
@@ -19,7 +21,7 @@
 # picks the runs, RESULTS names the table (default results.csv).
 # doc/benchmarks.md, "Memory per cell", reads it.
 #
-#   [CASES="quasi_static explicit mesh_only"] [RESULTS=results.csv] \
+#   [CASES="quasi_static explicit explicit_checkpoint mesh_only"] [RESULTS=results.csv] \
 #     benchmarks/memory/run.sh [BUILD_DIR] [NP]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -36,7 +38,7 @@ quasi_static_sizes="3 2
 explicit_sizes="3 2
 4 2
 5 1"
-cases=${CASES:-quasi_static explicit mesh_only}
+cases=${CASES:-quasi_static explicit explicit_checkpoint mesh_only}
 results=$here/${RESULTS:-results.csv}
 
 echo "case,global_refinements,cortex_refinements,cells,dofs,wall_s,peak_mb,bytes_per_cell,bytes_per_dof,increment_bytes_per_cell,triangulation_bytes_per_cell,dof_handler_bytes_per_cell,constraints_bytes_per_cell,material_points_bytes_per_cell,matrix_free_bytes_per_cell,integrator_bytes_per_cell" \
@@ -51,11 +53,17 @@ for case in $cases; do
     sizes=$explicit_sizes
   fi
   [ "$case" = mesh_only ] && how=--mesh-only
+  end_time=""
+  if [ "$case" = explicit ]; then
+    how=""
+    end_time=0.02
+  fi
   last_cells=""
   last_bytes=""
   echo "$sizes" | while read -r g c; do
     sed -e "s/^\( *set Global refinements *=\).*/\1 $g/" \
         -e "s/^\( *set Cortex refinements *=\).*/\1 $c/" \
+        -e "${end_time:+s/^\( *set End time *=\).*/\1 $end_time/}" \
         "$top/parameter_files/$prm" > "$work/case.prm"
     printf 'subsection Output\n  set Write solution = false\n  set Write surface = false\nend\n' \
       >> "$work/case.prm"

@@ -19,12 +19,19 @@ namespace sulcus
                               const GrowthLaw<dim>       &growth,
                               const VertexMask<dim>      *labels)
   {
-    n_q = quadrature.size();
-    points.assign(dof_handler.get_triangulation().n_active_cells() * n_q,
-                  GrowthPoint<dim>());
-    tensors.assign(points.size(), GrowthTensor<dim>());
+    n_q              = quadrature.size();
+    const auto &tria = dof_handler.get_triangulation();
+    slot.assign(tria.n_active_cells(), numbers::invalid_unsigned_int);
+    unsigned int n_owned = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        slot[cell->active_cell_index()] = n_owned++;
+    points.assign(std::size_t(n_owned) * n_q, GrowthPoint<dim>());
+    points.shrink_to_fit();
+    stretches.assign(points.size(), 1.);
+    stretches.shrink_to_fit();
     history.clear();
-    owned_cells.clear();
+    history.shrink_to_fit();
     FEValues<dim> fe_values(mapping,
                             dof_handler.get_fe(),
                             quadrature,
@@ -32,7 +39,6 @@ namespace sulcus
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        owned_cells.push_back(cell->active_cell_index());
         fe_values.reinit(cell);
         for (unsigned int q = 0; q < n_q; ++q)
         {
@@ -53,9 +59,9 @@ namespace sulcus
   void
   MaterialPoints<dim>::set_time(const GrowthLaw<dim> &growth)
   {
-    for (const unsigned int c : owned_cells)
-      for (unsigned int q = 0; q < n_q; ++q)
-        tensors[index(c, q)] = growth.growth_tensor(points[index(c, q)]);
+    isotropic = growth.is_isotropic();
+    for (std::size_t k = 0; k < points.size(); ++k)
+      stretches[k] = growth.stretch(points[k]);
   }
 
 
@@ -71,10 +77,21 @@ namespace sulcus
 
   template <int dim>
   unsigned int
+  MaterialPoints<dim>::n_points() const
+  {
+    return points.size();
+  }
+
+
+
+  template <int dim>
+  unsigned int
   MaterialPoints<dim>::index(const unsigned int cell,
                              const unsigned int q) const
   {
-    return cell * n_q + q;
+    Assert(cell < slot.size() && slot[cell] != numbers::invalid_unsigned_int,
+           ExcMessage("material points exist at owned cells only"));
+    return slot[cell] * n_q + q;
   }
 
 
@@ -89,19 +106,14 @@ namespace sulcus
 
 
   template <int dim>
-  const GrowthTensor<dim> &
+  GrowthTensor<dim>
   MaterialPoints<dim>::growth(const unsigned int k) const
   {
-    return tensors[k];
-  }
-
-
-
-  template <int dim>
-  const std::vector<GrowthTensor<dim>> &
-  MaterialPoints<dim>::growth_tensors() const
-  {
-    return tensors;
+    GrowthTensor<dim> G;
+    G.stretch   = stretches[k];
+    G.normal    = points[k].normal;
+    G.isotropic = isotropic;
+    return G;
   }
 
 
@@ -146,10 +158,12 @@ namespace sulcus
 
   template <int dim>
   std::size_t
-  MaterialPoints<dim>::memory_per_point() const
+  MaterialPoints<dim>::memory_consumption() const
   {
-    return sizeof(GrowthPoint<dim>) + sizeof(GrowthTensor<dim>)
-           + (history.empty() ? 0 : sizeof(Tensor<2, dim>));
+    return slot.capacity() * sizeof(unsigned int)
+           + points.capacity() * sizeof(GrowthPoint<dim>)
+           + stretches.capacity() * sizeof(double)
+           + history.capacity() * sizeof(Tensor<2, dim>);
   }
 
 
@@ -284,8 +298,7 @@ namespace sulcus
     Tensor<2, dim> identity;
     for (unsigned int d = 0; d < dim; ++d)
       identity[d][d] = 1.;
-    std::vector<Tensor<2, dim>> values(
-      data->dg.get_triangulation().n_active_cells() * n_q, identity);
+    std::vector<Tensor<2, dim>>          values(points.n_points(), identity);
     Vector<double>                       coefficients(n_s), at_points(n_q);
     std::vector<types::global_dof_index> dofs(data->fe.n_dofs_per_cell());
     for (const auto &cell : data->dg.active_cell_iterators())

@@ -12,6 +12,7 @@
 #include <sulcus/model/model.h>
 #include <sulcus/physics/neo_hookean_growth.h>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -109,6 +110,7 @@ namespace sulcus
   void
   Model<dim>::reinit(const bool mesh_changed)
   {
+    if (mesh_changed)
     {
       TimerOutput::Scope scope(timer, "distance to surface");
       points_.reinit(disc->dof_handler,
@@ -117,12 +119,21 @@ namespace sulcus
                      disc->distance,
                      growth_,
                      &vertex_mask);
+      force.clear();
     }
+    // Built here rather than by the first matrix-free pass, so that the
+    // transient of its set-up (about 0.7 kB per cell beyond what it keeps)
+    // comes before the time integrator's vectors exist, which then reuse
+    // the memory it freed (doc/benchmarks.md, "Memory per cell").
+    if ((mesh_changed || force_released) && matrix_free
+        && point_stresses_only())
+    {
+      TimerOutput::Scope scope(timer, "setup");
+      force.reinit(*disc, points_);
+    }
+    force_released = false;
     disc->reinit_ghosted(ghosted);
     disc->reinit_ghosted(ghosted_old);
-    // Built again by the first matrix-free pass on the new mesh.
-    if (mesh_changed)
-      force.clear();
     for (auto &term : term_list)
       term->reinit();
   }
@@ -136,6 +147,29 @@ namespace sulcus
     matrix_free = enable;
     if (!enable)
       force.clear();
+  }
+
+
+
+  template <int dim>
+  bool
+  Model<dim>::point_stresses_only() const
+  {
+    return std::all_of(term_list.begin(),
+                       term_list.end(),
+                       [](const auto &term) {
+                         return term->cell_part() != Term<dim>::CellPart::cells;
+                       });
+  }
+
+
+
+  template <int dim>
+  void
+  Model<dim>::release_matrix_free()
+  {
+    force_released = force.ready();
+    force.clear();
   }
 
 
@@ -236,12 +270,10 @@ namespace sulcus
     Assembly result;
     result.min_J = std::numeric_limits<double>::max();
     Point<dim> min_J_at, crossed_at;
-    bool       crossed_here   = false;
-    bool       point_stresses = matrix_free && tangent == nullptr
-                          && unconstrained == nullptr
-                          && !u.has_ghost_elements();
-    for (const auto &term : term_list)
-      point_stresses &= term->cell_part() != Term<dim>::CellPart::cells;
+    bool       crossed_here = false;
+    const bool point_stresses
+      = matrix_free && tangent == nullptr && unconstrained == nullptr
+        && !u.has_ghost_elements() && point_stresses_only();
     if (point_stresses)
     {
       // Matrix-free: the point-stress terms at every point of the cells.

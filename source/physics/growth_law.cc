@@ -253,6 +253,15 @@ namespace sulcus
 
 
   template <int dim>
+  bool
+  GrowthLaw<dim>::is_isotropic() const
+  {
+    return isotropic;
+  }
+
+
+
+  template <int dim>
   double
   GrowthLaw<dim>::mask(const Point<dim> &X) const
   {

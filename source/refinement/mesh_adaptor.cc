@@ -120,15 +120,15 @@ namespace sulcus
             d = std::max<signed char>(d, 0);
       }
       if (!initial && prm.sulcus)
-        demands.push_back(strategy->compression_demand(
-          tria,
-          elastic_compression(disc.mapping,
-                              disc.dof_handler,
-                              ghosted,
-                              disc.quadrature,
-                              model.points().growth_tensors()),
-          nearest,
-          h));
+        demands.push_back(
+          strategy->compression_demand(tria,
+                                       elastic_compression(disc.mapping,
+                                                           disc.dof_handler,
+                                                           ghosted,
+                                                           disc.quadrature,
+                                                           model.points()),
+                                       nearest,
+                                       h));
       if (!initial && prm.kelly)
         demands.push_back(
           strategy->estimate_demand(tria,

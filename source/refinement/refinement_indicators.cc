@@ -77,11 +77,11 @@ namespace sulcus
 
   template <int dim>
   Vector<float>
-  elastic_compression(const Mapping<dim>                   &mapping,
-                      const DoFHandler<dim>                &dof_handler,
-                      const TrilinosWrappers::MPI::Vector  &u,
-                      const Quadrature<dim>                &quadrature,
-                      const std::vector<GrowthTensor<dim>> &growth)
+  elastic_compression(const Mapping<dim>                  &mapping,
+                      const DoFHandler<dim>               &dof_handler,
+                      const TrilinosWrappers::MPI::Vector &u,
+                      const Quadrature<dim>               &quadrature,
+                      const MaterialPoints<dim>           &points)
   {
     Vector<float> compression(dof_handler.get_triangulation().n_active_cells());
     FEValues<dim> fe_values(mapping,
@@ -101,7 +101,9 @@ namespace sulcus
         {
           const Tensor<2, dim> F = deformation_gradient(grads[q]);
           const Tensor<2, dim> Fe
-            = F * growth[cell->active_cell_index() * nq + q].inverse();
+            = F
+              * points.growth(points.index(cell->active_cell_index(), q))
+                  .inverse();
           const auto lambda
             = eigenvalues(symmetrize(transpose(Fe) * Fe)); // descending
           const double sigma_min = std::sqrt(std::max(0., lambda[dim - 1]));
@@ -164,7 +166,7 @@ namespace sulcus
     const DoFHandler<dim> &,                                                  \
     const TrilinosWrappers::MPI::Vector &,                                    \
     const Quadrature<dim> &,                                                  \
-    const std::vector<GrowthTensor<dim>> &);                                  \
+    const MaterialPoints<dim> &);                                             \
   template Vector<float> kelly_indicator<dim>(                                \
     const Mapping<dim> &,                                                     \
     const DoFHandler<dim> &,                                                  \

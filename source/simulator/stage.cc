@@ -437,9 +437,7 @@ namespace sulcus
          << " B, constraints "
          << per_cell(disc->constraints.memory_consumption())
          << " B, material points "
-         << per_cell(double(model->points().memory_per_point())
-                     * model->points().n_points_per_cell()
-                     * disc->triangulation.n_locally_owned_active_cells())
+         << per_cell(model->points().memory_consumption())
          << " B, matrix-free force "
          << per_cell(double(model->matrix_free_memory_per_cell())
                      * disc->triangulation.n_locally_owned_active_cells())
@@ -620,6 +618,8 @@ namespace sulcus
       fs::create_directories(partial);
     }
     MPI_Barrier(context.comm);
+    // Rebuilt by restore() below.
+    model->release_matrix_free();
     {
       // The pre-strain of a stage that kept its stress goes with the mesh,
       // as a DG field that gives back the point values (HistoryTransfer).
@@ -687,11 +687,9 @@ namespace sulcus
     state.potential     = record.number("stage.potential");
     state.min_J         = record.number("stage.min_J");
     state.residual_norm = record.number("stage.residual_norm");
-    // The mesh is unchanged: the points keep their pre-strain, the
-    // matrix-free force its data.
-    std::vector<Tensor<2, dim>> prestrain = model->points().prestrains();
+    // The mesh is unchanged: the points keep their geometry and
+    // pre-strain, the matrix-free force its data.
     model->reinit(false);
-    model->points().set_prestrain(std::move(prestrain));
     integrator->reinit();
     model->set_time(t, 0.);
     integrator->load_state(record);

@@ -523,7 +523,7 @@ end
     u                   = random_vector(s.disc, 1e-2);
     const Assembly bare = model.assemble(u, residual, nullptr);
 
-    const unsigned int n = model.points().growth_tensors().size();
+    const unsigned int n = model.points().n_points();
     Tensor<2, 2>       identity;
     identity[0][0] = identity[1][1] = 1.;
     model.points().set_prestrain(std::vector<Tensor<2, 2>>(n, identity));
@@ -1097,7 +1097,7 @@ end
             << " cells, hanging-node constraints: "
             << (hanging > 0 ? "yes" : "NO") << std::endl;
     compare("no pre-strain");
-    std::vector<Tensor<2, dim>> A0(model.points().growth_tensors().size());
+    std::vector<Tensor<2, dim>> A0(model.points().n_points());
     for (auto &A : A0)
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int j = 0; j < dim; ++j)

@@ -24,14 +24,17 @@ namespace sulcus
 
   /**
    * What the model knows at each quadrature point of the owned cells,
-   * indexed by active cell index times the number of points plus the
-   * point (index()):
+   * stored for the owned cells only, in the order of their active cell
+   * indices (index() maps a cell's active index and a point to the
+   * point's index):
    *
    * - the geometry of the growth law (GrowthPoint: distance d and
    *   direction N to the outer surface of the stage's reference
    *   configuration, mask, perturbation): functions of the reference
    *   position, recomputed exactly when the mesh changes;
-   * - the growth tensor G at the current time (set_time());
+   * - the growth stretch s at the current time (set_time()): the growth
+   *   tensor G = s I + (1 − s) N⊗N is made from it and the point's N when
+   *   asked for (growth()), so that N is not stored twice;
    * - the history: a pre-strain A₀ per point, the elastic distortion a
    *   stage starts with when it carries the residual stress of a previous
    *   one (doc/theory.md, "Stages"). The elastic part of the deformation is
@@ -69,19 +72,23 @@ namespace sulcus
     unsigned int
     n_points_per_cell() const;
 
-    /** Index of point @p q of the cell with active index @p cell. */
+    /** Points of all owned cells. */
+    unsigned int
+    n_points() const;
+
+    /**
+     * Index of point @p q of the owned cell with active index @p cell
+     * (not defined for other cells).
+     */
     unsigned int
     index(unsigned int cell, unsigned int q) const;
 
     const GrowthPoint<dim> &
     geometry(unsigned int k) const;
 
-    const GrowthTensor<dim> &
+    /** The growth tensor at point @p k for the time of set_time(). */
+    GrowthTensor<dim>
     growth(unsigned int k) const;
-
-    /** All growth tensors (for the refinement indicators). */
-    const std::vector<GrowthTensor<dim>> &
-    growth_tensors() const;
 
     /** Whether the points carry a pre-strain. */
     bool
@@ -96,23 +103,29 @@ namespace sulcus
     prestrains() const;
 
     /**
-     * Set the pre-strain of every point (one per index(), identity where
-     * a point starts stress free); an empty vector removes it.
+     * Set the pre-strain of every point (n_points() of them, by index(),
+     * identity where a point starts stress free); an empty vector removes
+     * it.
      */
     void
     set_prestrain(std::vector<Tensor<2, dim>> values);
 
-    /** Bytes held per point (for the memory report). */
+    /** Bytes held on this rank (for the memory report). */
     std::size_t
-    memory_per_point() const;
+    memory_consumption() const;
 
   private:
-    unsigned int n_q = 0;
-    /** Active indices of the owned cells. */
-    std::vector<unsigned int>      owned_cells;
-    std::vector<GrowthPoint<dim>>  points;
-    std::vector<GrowthTensor<dim>> tensors;
-    std::vector<Tensor<2, dim>>    history;
+    unsigned int n_q       = 0;
+    bool         isotropic = false;
+    /**
+     * For each active cell of this rank's mesh, its place among the owned
+     * cells (numbers::invalid_unsigned_int for ghost and artificial cells,
+     * which have no points).
+     */
+    std::vector<unsigned int>     slot;
+    std::vector<GrowthPoint<dim>> points;
+    std::vector<double>           stretches;
+    std::vector<Tensor<2, dim>>   history;
   };
 
 

@@ -110,13 +110,28 @@ namespace sulcus
     /**
      * The mesh changed: material points, scratch vectors and terms; the
      * time must be set again. With @p mesh_changed false (a checkpoint's
-     * state restored onto the mesh it was saved from) the matrix-free
-     * force data, which depends on the mesh alone, is kept: otherwise every
-     * checkpoint would rebuild it, and the memory report after one would
-     * not count it.
+     * state restored onto the mesh it was saved from) what depends on the
+     * mesh alone is kept: the material points with their pre-strain (their
+     * distances to the surface would cost more than the rest of a
+     * checkpoint, doc/benchmarks.md) and the matrix-free force data
+     * (otherwise rebuilt at every checkpoint, and missing from the memory
+     * report after one; rebuilt here if release_matrix_free() freed
+     * them). The terms start again from the state, as in a resumed run.
+     * A model that uses the matrix-free force builds its data here.
      */
     void
     reinit(bool mesh_changed = true);
+
+    /**
+     * Free the matrix-free force data until the next reinit(false) or
+     * residual: a checkpoint's save holds about three times the data it
+     * writes (deal.II packs each cell's data, then copies them into one
+     * buffer), and without the matrix-free data, which take a fraction of
+     * the save's time to rebuild, that transient fits where they were
+     * (doc/benchmarks.md, "Memory per cell").
+     */
+    void
+    release_matrix_free();
 
     /**
      * Move everything time dependent to @p t for a step of length @p dt:
@@ -305,7 +320,15 @@ namespace sulcus
     TrilinosWrappers::MPI::Vector           ghosted_old;
     MatrixFreeForce<dim>                    force;
     bool                                    matrix_free = false;
-    double                                  t_now       = 0.;
+    /**
+     * Whether no term contributes through assemble_cell() now: a residual
+     * can then run matrix-free.
+     */
+    bool
+    point_stresses_only() const;
+    /** Whether release_matrix_free() freed data that reinit(false) rebuilds. */
+    bool   force_released = false;
+    double t_now          = 0.;
   };
 } // namespace sulcus
 

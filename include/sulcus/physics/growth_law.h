@@ -79,6 +79,10 @@ namespace sulcus
     GrowthTensor<dim>
     growth_tensor(const GrowthPoint<dim> &p) const;
 
+    /** Whether G = s I (Direction = isotropic) rather than tangential. */
+    bool
+    is_isotropic() const;
+
     /** The mask m(X), clipped to [0, 1]. */
     double
     mask(const Point<dim> &X) const;

@@ -8,8 +8,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <sulcus/geometry/surface_distance.h>
+#include <sulcus/model/material_points.h>
 #include <sulcus/physics/cortical_profile.h>
-#include <sulcus/physics/growth_tensor.h>
 
 #include <set>
 #include <vector>
@@ -57,17 +57,16 @@ namespace sulcus
    * Largest elastic compression 1 - σ_min(F G⁻¹) over the quadrature
    * points of each owned cell (σ_min the smallest singular value of the
    * elastic part of the deformation), from the ghosted displacement
-   * @p u and the growth tensors at the points (indexed by active cell index
-   * times the number of points plus the point). 0 where the layer is
-   * stretched.
+   * @p u and the growth tensors of the material points @p points (at the
+   * points of @p quadrature). 0 where the layer is stretched.
    */
   template <int dim>
   Vector<float>
-  elastic_compression(const Mapping<dim>                   &mapping,
-                      const DoFHandler<dim>                &dof_handler,
-                      const TrilinosWrappers::MPI::Vector  &u,
-                      const Quadrature<dim>                &quadrature,
-                      const std::vector<GrowthTensor<dim>> &growth);
+  elastic_compression(const Mapping<dim>                  &mapping,
+                      const DoFHandler<dim>               &dof_handler,
+                      const TrilinosWrappers::MPI::Vector &u,
+                      const Quadrature<dim>               &quadrature,
+                      const MaterialPoints<dim>           &points);
 
   /**
    * Kelly's estimate of the error of @p u (ghosted) in the energy norm: the

@@ -59,7 +59,7 @@ namespace sulcus
       const ManufacturedSolution<dim> &u_star = access->manufactured;
       const unsigned int               nq     = disc.quadrature.size();
       const double                     h = access->growth.current_thickness();
-      forces.assign(disc.triangulation.n_active_cells() * nq, Tensor<1, dim>());
+      forces.assign(points.n_points(), Tensor<1, dim>());
       FEValues<dim> fe_values(disc.mapping,
                               disc.fe,
                               disc.quadrature,
