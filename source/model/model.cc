@@ -125,13 +125,11 @@ namespace sulcus
     // transient of its set-up (about 0.7 kB per cell beyond what it keeps)
     // comes before the time integrator's vectors exist, which then reuse
     // the memory it freed (doc/benchmarks.md, "Memory per cell").
-    if ((mesh_changed || force_released) && matrix_free
-        && point_stresses_only())
+    if (matrix_free && !force.ready() && point_stresses_only())
     {
       TimerOutput::Scope scope(timer, "setup");
       force.reinit(*disc, points_);
     }
-    force_released = false;
     disc->reinit_ghosted(ghosted);
     disc->reinit_ghosted(ghosted_old);
     for (auto &term : term_list)
@@ -168,7 +166,6 @@ namespace sulcus
   void
   Model<dim>::release_matrix_free()
   {
-    force_released = force.ready();
     force.clear();
   }
 

@@ -326,9 +326,8 @@ namespace sulcus
      */
     bool
     point_stresses_only() const;
-    /** Whether release_matrix_free() freed data that reinit(false) rebuilds. */
-    bool   force_released = false;
-    double t_now          = 0.;
+
+    double t_now = 0.;
   };
 } // namespace sulcus
 
