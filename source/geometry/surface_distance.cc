@@ -3,16 +3,17 @@
 
 #include <sulcus/geometry/surface_distance.h>
 
-#include <iterator>
+#include <algorithm>
 #include <limits>
+#include <numeric>
 
 namespace sulcus
 {
-  namespace bg  = boost::geometry;
-  namespace bgi = boost::geometry::index;
-
   namespace
   {
+    /** Faces per leaf of the hierarchy. */
+    constexpr unsigned int leaf_size = 4;
+
     /** Closest point to @p p on the segment [a, b]. */
     Point<2>
     closest_on_simplex(const Point<2> &p, const std::array<Point<2>, 2> &s)
@@ -58,6 +59,16 @@ namespace sulcus
       return a + (vb * denom) * ab + (vc * denom) * ac;
     }
 
+    template <int dim, std::size_t n_vertices>
+    Point<dim>
+    centroid(const std::array<Point<dim>, n_vertices> &s)
+    {
+      Point<dim> c;
+      for (const auto &v : s)
+        c += v / double(n_vertices);
+      return c;
+    }
+
     Tensor<1, 2>
     simplex_normal(const std::array<Point<2>, 2> &s)
     {
@@ -75,20 +86,6 @@ namespace sulcus
       return n / n.norm();
     }
   } // namespace
-
-
-
-  template <int dim>
-  typename SurfaceDistance<dim>::BoostPoint
-  SurfaceDistance<dim>::to_boost(const Point<dim> &p)
-  {
-    BoostPoint q;
-    bg::set<0>(q, p[0]);
-    bg::set<1>(q, p[1]);
-    if constexpr (dim == 3)
-      bg::set<dim - 1>(q, p[dim - 1]);
-    return q;
-  }
 
 
 
@@ -121,10 +118,7 @@ namespace sulcus
             const Point<dim> inside = cell->center();
             for (auto &s : pieces)
             {
-              Point<dim> mid;
-              for (const auto &v : s)
-                mid += v / double(dim);
-              if (simplex_normal(s) * (mid - inside) < 0.)
+              if (simplex_normal(s) * (centroid(s) - inside) < 0.)
                 std::swap(s[0], s[1]);
               for (const auto &v : s)
                 for (unsigned int d = 0; d < dim; ++d)
@@ -162,22 +156,73 @@ namespace sulcus
   {
     faces = simplices;
     outward_normals.resize(faces.size());
-    std::vector<Value> boxes;
-    boxes.reserve(faces.size());
     for (unsigned int i = 0; i < faces.size(); ++i)
-    {
       outward_normals[i] = simplex_normal(faces[i]);
-      Point<dim> lo = faces[i][0], hi = faces[i][0];
-      for (unsigned int v = 1; v < dim; ++v)
+    order.resize(faces.size());
+    std::iota(order.begin(), order.end(), 0u);
+    nodes.clear();
+    if (faces.empty())
+      return;
+    nodes.reserve(2 * (faces.size() / leaf_size + 1));
+    nodes.emplace_back();
+    build(0, 0, faces.size());
+    nodes.shrink_to_fit();
+  }
+
+
+
+  template <int dim>
+  void
+  SurfaceDistance<dim>::build(const unsigned int n,
+                              const unsigned int begin,
+                              const unsigned int end)
+  {
+    Point<dim> lo = faces[order[begin]][0], hi = lo;
+    Point<dim> centre_lo, centre_hi;
+    for (unsigned int i = begin; i < end; ++i)
+    {
+      const Point<dim> c = centroid(faces[order[i]]);
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        centre_lo[d] = i == begin ? c[d] : std::min(centre_lo[d], c[d]);
+        centre_hi[d] = i == begin ? c[d] : std::max(centre_hi[d], c[d]);
+      }
+      for (const auto &v : faces[order[i]])
         for (unsigned int d = 0; d < dim; ++d)
         {
-          lo[d] = std::min(lo[d], faces[i][v][d]);
-          hi[d] = std::max(hi[d], faces[i][v][d]);
+          lo[d] = std::min(lo[d], v[d]);
+          hi[d] = std::max(hi[d], v[d]);
         }
-      boxes.emplace_back(Box(to_boost(lo), to_boost(hi)), i);
     }
-    // Packing constructor: a balanced tree in O(n log n).
-    tree = decltype(tree)(boxes.begin(), boxes.end());
+    nodes[n].lo = lo;
+    nodes[n].hi = hi;
+    if (end - begin <= leaf_size)
+    {
+      nodes[n].first = begin;
+      nodes[n].count = end - begin;
+      return;
+    }
+
+    // Split at the median centroid along the longest axis of the centroids:
+    // the halves have equal counts, so the depth is log2 of the faces
+    // whatever their distribution.
+    unsigned int axis = 0;
+    for (unsigned int d = 1; d < dim; ++d)
+      if (centre_hi[d] - centre_lo[d] > centre_hi[axis] - centre_lo[axis])
+        axis = d;
+    const unsigned int middle = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin,
+                     order.begin() + middle,
+                     order.begin() + end,
+                     [&](const unsigned int a, const unsigned int b) {
+                       return centroid(faces[a])[axis]
+                              < centroid(faces[b])[axis];
+                     });
+    const unsigned int children = nodes.size();
+    nodes[n].first              = children;
+    nodes.resize(children + 2);
+    build(children, begin, middle);
+    build(children + 1, middle, end);
   }
 
 
@@ -190,37 +235,67 @@ namespace sulcus
                                 Point<dim>       &closest,
                                 double           &best) const
   {
-    const BoostPoint q = to_boost(p);
-
-    // Ask the tree for the k nearest boxes; the nearest face is among them
-    // once the k-th box is farther than the best exact distance found.
-    // (A single query for all boxes would sort the whole tree per point.)
-    best                      = std::numeric_limits<double>::max();
-    std::size_t        best_i = faces.size();
-    std::vector<Value> candidates;
-    for (std::size_t k = 8;; k *= 4)
+    const auto box_distance_square = [&](const Node &node)
     {
-      candidates.clear();
-      tree.query(bgi::nearest(q, static_cast<unsigned int>(k)),
-                 std::back_inserter(candidates));
-      double farthest_box = 0.;
-      for (const auto &c : candidates)
+      double d2 = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        farthest_box = std::max(farthest_box, bg::distance(q, c.first));
-        if (!accept(c.second))
-          continue;
-        const Point<dim> x = closest_on_simplex(p, faces[c.second]);
-        const double     d = p.distance(x);
-        if (d < best)
-        {
-          best    = d;
-          best_i  = c.second;
-          closest = x;
-        }
+        const double out = std::max({node.lo[d] - p[d], p[d] - node.hi[d], 0.});
+        d2 += out * out;
       }
-      if (candidates.size() < k || best <= farthest_box)
-        break;
+      return d2;
+    };
+
+    double      best_square = std::numeric_limits<double>::max();
+    std::size_t best_i      = faces.size();
+    // Depth-first, nearer child first; the stack holds at most one entry
+    // per level of the balanced hierarchy (at most 33 levels for 2^32
+    // faces).
+    std::array<std::pair<unsigned int, double>, 64> stack;
+    unsigned int                                    top = 0;
+    if (!nodes.empty())
+      stack[top++] = {0u, box_distance_square(nodes[0])};
+    while (top > 0)
+    {
+      const auto [n, box_square] = stack[--top];
+      if (!(box_square <= best_square))
+        continue;
+      const Node &node = nodes[n];
+      if (node.count > 0)
+      {
+        for (unsigned int i = node.first; i < node.first + node.count; ++i)
+          if (accept(order[i]))
+          {
+            const Point<dim> x = closest_on_simplex(p, faces[order[i]]);
+            const double     d = (p - x).norm_square();
+            // Among equally near faces the first given wins, whatever the
+            // order of the hierarchy (points on a symmetry plane of the
+            // surface, on an edge or at a vertex are equally near to
+            // several).
+            if (d < best_square || (d == best_square && order[i] < best_i))
+            {
+              best_square = d;
+              best_i      = order[i];
+              closest     = x;
+            }
+          }
+        continue;
+      }
+      const double near = box_distance_square(nodes[node.first]);
+      const double far  = box_distance_square(nodes[node.first + 1]);
+      AssertIndexRange(top + 1, stack.size());
+      if (near <= far)
+      {
+        stack[top++] = {node.first + 1, far};
+        stack[top++] = {node.first, near};
+      }
+      else
+      {
+        stack[top++] = {node.first, near};
+        stack[top++] = {node.first + 1, far};
+      }
     }
+    best = std::sqrt(best_square);
     return best_i;
   }
 

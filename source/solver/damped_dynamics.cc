@@ -1,7 +1,5 @@
-#include <deal.II/base/memory_consumption.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -14,7 +12,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <vector>
 
 namespace sulcus
@@ -103,7 +100,6 @@ namespace sulcus
     mass_scaling_size        = scaling_size;
     const MassScaling result = assemble_mass(nullptr);
     keep_as_base_mass();
-    set_lanczos_start();
     return result;
   }
 
@@ -199,41 +195,40 @@ namespace sulcus
 
   template <int dim>
   void
-  DampedDynamics<dim>::set_lanczos_start()
+  DampedDynamics<dim>::lanczos_start(TrilinosWrappers::MPI::Vector &q) const
   {
     // The key of a DoF is its support point on the reference mesh and its
     // component, which do not depend on the partition (the global DoF
     // numbers do): the same start vector, so the same estimate to
     // round-off on any number of ranks.
-    std::map<types::global_dof_index, Point<dim>> points;
-    DoFTools::map_dofs_to_support_points(disc.mapping,
-                                         disc.dof_handler,
-                                         points);
-    std::vector<IndexSet> components;
-    for (unsigned int c = 0; c < dim; ++c)
-    {
-      std::vector<bool> mask(dim, false);
-      mask[c] = true;
-      components.push_back(
-        DoFTools::extract_dofs(disc.dof_handler, ComponentMask(mask)));
-    }
-    lanczos_start.assign(disc.owned_dofs.n_elements(), 0.);
-    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
-    {
-      const auto i     = disc.owned_dofs.nth_index_in_set(k);
-      const auto point = points.find(i);
-      if (point == points.end())
-        continue;
-      std::uint64_t key = 0;
-      for (unsigned int c = 0; c < dim; ++c)
-        if (components[c].is_element(i))
-          key = c;
-      for (unsigned int d = 0; d < dim; ++d)
-        key = key * 0x100000001b3ULL
-              ^ static_cast<std::uint64_t>(
-                std::llround(point->second[d] * 1073741824.));
-      lanczos_start[k] = pseudo_random(key);
-    }
+    const FiniteElement<dim>            &fe = disc.dof_handler.get_fe();
+    FEValues<dim>                        fe_values(disc.mapping,
+                            fe,
+                            Quadrature<dim>(fe.get_unit_support_points()),
+                            update_quadrature_points);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    q = 0.;
+    for (const auto &cell : disc.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+        {
+          if (!disc.owned_dofs.is_element(dofs[i]))
+            continue;
+          const unsigned int k = disc.owned_dofs.index_within_set(dofs[i]);
+          if (!(inverse_mass.begin()[k] > 0.))
+            continue;
+          const Point<dim> &point = fe_values.quadrature_point(i);
+          std::uint64_t     key   = fe.system_to_component_index(i).first;
+          for (unsigned int d = 0; d < dim; ++d)
+            key = key * 0x100000001b3ULL
+                  ^ static_cast<std::uint64_t>(
+                    std::llround(point[d] * 1073741824.));
+          q.begin()[k] = pseudo_random(key);
+        }
+      }
   }
 
 
@@ -261,7 +256,6 @@ namespace sulcus
       const double m          = mass.begin()[k];
       const bool   free       = !disc.constraints.is_constrained(i) && m > 0.;
       inverse_mass.begin()[k] = free ? 1. / m : 0.;
-      inverse_sqrt_mass.begin()[k] = free ? 1. / std::sqrt(m) : 0.;
     }
   }
 
@@ -308,7 +302,7 @@ namespace sulcus
   std::size_t
   DampedDynamics<dim>::memory_consumption() const
   {
-    std::size_t bytes = MemoryConsumption::memory_consumption(lanczos_start);
+    std::size_t bytes = 0;
     for (const auto *v : owned_vectors(*this))
       bytes += v->memory_consumption();
     return bytes;
@@ -385,21 +379,33 @@ namespace sulcus
   template <int dim>
   void
   DampedDynamics<dim>::apply_scaled_tangent(
+    const TrilinosWrappers::MPI::Vector &state,
+    const TrilinosWrappers::MPI::Vector &state_force,
     const TrilinosWrappers::MPI::Vector &w,
     TrilinosWrappers::MPI::Vector       &result)
   {
-    // K y by a directional difference of R at the base state, with a
+    // M^-1/2 (0 at constrained DoFs) from the stored mass: one vector
+    // fewer to keep than a stored copy, and the estimate is rare.
+    const auto scale_by_inverse_sqrt_mass
+      = [&](TrilinosWrappers::MPI::Vector &x)
+    {
+      for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
+        x.begin()[k] *= inverse_mass.begin()[k] > 0.
+                          ? 1. / std::sqrt(mass.begin()[k])
+                          : 0.;
+    };
+    // K y by a directional difference of R at the state, with a
     // perturbation 1e-7 of the displacement's size.
     TrilinosWrappers::MPI::Vector y = w;
-    y.scale(inverse_sqrt_mass);
+    scale_by_inverse_sqrt_mass(y);
     const double y_max = y.linfty_norm();
     result             = 0.;
     if (!(y_max > 0.))
       return;
-    double epsilon = 1e-7 * (1. + base_state.linfty_norm()) / y_max;
+    double epsilon = 1e-7 * (1. + state.linfty_norm()) / y_max;
     for (unsigned int attempt = 0;; ++attempt)
     {
-      TrilinosWrappers::MPI::Vector perturbed = base_state;
+      TrilinosWrappers::MPI::Vector perturbed = state;
       perturbed.add(epsilon, y);
       disc.constraints.distribute(perturbed);
       if (model.assemble(perturbed, force, nullptr, nullptr, spectral_terms)
@@ -409,9 +415,9 @@ namespace sulcus
       epsilon /= 16.;
     }
     result = force;
-    result.add(-1., spectral_force);
+    result.add(-1., state_force);
     result /= epsilon;
-    result.scale(inverse_sqrt_mass);
+    scale_by_inverse_sqrt_mass(result);
   }
 
 
@@ -425,26 +431,27 @@ namespace sulcus
   {
     TimerOutput::Scope scope(timer, "stable step estimate");
     evaluate(u, t);
-    // Only the estimate needs the state it differentiates at: copied here,
-    // not at every step.
-    base_state = u;
-    if (spectral_terms == TermSet::all)
-      spectral_force = base_force;
-    else
+    // The residual of the terms the estimate takes, at u (which stays as
+    // it is while the estimate differentiates there).
+    TrilinosWrappers::MPI::Vector spectral_force;
+    if (spectral_terms != TermSet::all)
+    {
+      disc.reinit_owned(spectral_force);
       model.assemble(u, spectral_force, nullptr, nullptr, spectral_terms);
+    }
+    const TrilinosWrappers::MPI::Vector &state_force
+      = spectral_terms == TermSet::all ? base_force : spectral_force;
     TrilinosWrappers::MPI::Vector q, q_old, z;
     for (auto *v : {&q, &q_old, &z})
       disc.reinit_owned(*v);
-    for (unsigned int k = 0; k < disc.owned_dofs.n_elements(); ++k)
-      if (inverse_mass.begin()[k] > 0.)
-        q.begin()[k] = lanczos_start[k];
+    lanczos_start(q);
     q /= q.l2_norm();
 
     std::vector<double> alpha, beta;
     double              last_beta = 0., beta_old = 0.;
     for (unsigned int j = 0; j < iterations; ++j)
     {
-      apply_scaled_tangent(q, z);
+      apply_scaled_tangent(u, state_force, q, z);
       z.add(-beta_old, q_old);
       const double a = z * q;
       z.add(-a, q);

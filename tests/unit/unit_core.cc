@@ -230,11 +230,86 @@ namespace
         worst_exact = std::max(worst_exact, std::abs(d - (1. - r)));
       }
       deallog << "disk, " << distance.n_simplices()
-              << " boundary segments: R-tree = brute force: "
+              << " boundary segments: tree = brute force: "
               << (worst_brute < 1e-14 ? "yes" : "NO")
               << ", max |d - (1 - r)| = " << worst_exact << std::endl;
     }
   }
+
+  /**
+   * A sphere's triangles against brute force, for points inside (deep ones
+   * too: the hierarchy's hardest case, where every face is nearly as close
+   * as the nearest) and outside, with and without the facing condition.
+   */
+  void
+  check_distance_3d()
+  {
+    const SurfaceMesh sphere
+      = AnalyticSurface("sphere").mesh(TestMeshKind::regular, 4);
+    std::vector<std::array<Point<3>, 3>> triangles;
+    for (const auto &t : sphere.triangles)
+      triangles.push_back({{sphere.vertices[t[0]],
+                            sphere.vertices[t[1]],
+                            sphere.vertices[t[2]]}});
+    SurfaceDistance<3> surface;
+    surface.reinit(triangles);
+    const auto segment
+      = [](const Point<3> &p, const Point<3> &a, const Point<3> &b)
+    {
+      const Tensor<1, 3> ab = b - a;
+      return p.distance(
+        a + std::clamp(((p - a) * ab) / ab.norm_square(), 0., 1.) * ab);
+    };
+    // By projection onto the plane and barycentric coordinates, else the
+    // nearest edge: independent of the Voronoi-region formula of the code.
+    const auto to_triangle
+      = [&](const Point<3> &p, const std::array<Point<3>, 3> &t)
+    {
+      const Tensor<1, 3> n = cross_product_3d(t[1] - t[0], t[2] - t[0]);
+      const Point<3>     x = p - ((p - t[0]) * n / n.norm_square()) * n;
+      const double       a = cross_product_3d(t[1] - x, t[2] - x) * n;
+      const double       b = cross_product_3d(t[2] - x, t[0] - x) * n;
+      const double       c = cross_product_3d(t[0] - x, t[1] - x) * n;
+      if (a >= 0. && b >= 0. && c >= 0.)
+        return p.distance(x);
+      return std::min({segment(p, t[0], t[1]),
+                       segment(p, t[1], t[2]),
+                       segment(p, t[2], t[0])});
+    };
+    const auto brute = [&](const Point<3> &p, const Tensor<1, 3> *facing)
+    {
+      double best = 1e300;
+      for (const auto &t : triangles)
+        if (facing == nullptr
+            || cross_product_3d(t[1] - t[0], t[2] - t[0]) * *facing > 0.)
+          best = std::min(best, to_triangle(p, t));
+      return best;
+    };
+    double worst = 0., worst_facing = 0., worst_index = 0.;
+    for (unsigned int i = 0; i < 300; ++i)
+    {
+      Tensor<1, 3> e({uniform(-1., 1.), uniform(-1., 1.), uniform(-1., 1.)});
+      e /= e.norm();
+      const Point<3> p(uniform(0., 1.3) * e);
+      worst
+        = std::max(worst, std::abs(surface.distance(p) - brute(p, nullptr)));
+      worst_facing = std::max(worst_facing,
+                              std::abs(p.distance(surface.closest_point(p, e))
+                                       - brute(p, &e)));
+      Point<3>          x;
+      const std::size_t k = surface.nearest_simplex(p, x);
+      worst_index         = std::max(worst_index,
+                             std::abs(p.distance(x) - brute(p, nullptr))
+                               + to_triangle(x, triangles[k]));
+    }
+    deallog << "sphere, " << surface.n_simplices()
+            << " triangles: tree = brute force: "
+            << (std::max({worst, worst_facing, worst_index}) < 1e-14 ? "yes"
+                                                                     : "NO")
+            << " (distance, facing closest point, nearest triangle)"
+            << std::endl;
+  }
+
 
   /** A jittered planar grid of n x n vertices on [0, 1]^2, two triangles a
    * cell. */
@@ -696,4 +771,5 @@ main(int argc, char **argv)
   check_dented_sphere();
   check_smoothing();
   check_local_width();
+  check_distance_3d();
 }

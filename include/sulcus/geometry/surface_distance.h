@@ -5,9 +5,6 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria_base.h>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
-
 #include <array>
 #include <set>
 #include <vector>
@@ -20,11 +17,17 @@ namespace sulcus
    * Exact distance from any point to the outer surface of a mesh: the
    * boundary faces with the given boundary ids, as segments (2D) or as two
    * triangles per quadrilateral (3D), gathered from all MPI ranks so that
-   * every rank can answer for any point. Queries use an R-tree of the
-   * faces' bounding boxes: the k nearest boxes are examined, k growing until
-   * the farthest of them is farther than the best exact distance, so the
-   * answer is the nearest point on the faces (not the nearest vertex) in
-   * O(log n) typical time.
+   * every rank can answer for any point. Queries descend a bounding-volume
+   * hierarchy of the faces (axis-aligned boxes, split at the median of the
+   * longest axis), nearer child first, and skip every box farther than the
+   * best exact distance found so far: the answer is the nearest point on the
+   * faces (not the nearest vertex), and a point at depth D under faces of
+   * size a examines about the D/a faces whose boxes are nearer than their
+   * nearest point, each once. (An R-tree's k-nearest query asked again with
+   * growing k examined each of them several times and sorted them: the
+   * material points' distances took 4.5 to 6.7 times longer, half of a
+   * short run on 0.75 M cells; doc/benchmarks.md.) Among equally near faces
+   * the first given wins, so the answer does not depend on the hierarchy.
    */
   template <int dim>
   class SurfaceDistance
@@ -87,13 +90,23 @@ namespace sulcus
     simplices() const;
 
   private:
-    using BoostPoint = boost::geometry::model::
-      point<double, dim, boost::geometry::cs::cartesian>;
-    using Box   = boost::geometry::model::box<BoostPoint>;
-    using Value = std::pair<Box, unsigned int>;
+    /**
+     * A box of the hierarchy: its bounds and either its two children
+     * (`first` and `first + 1` in nodes) or, for a leaf, the faces
+     * order[first, first + count).
+     */
+    struct Node
+    {
+      Point<dim>   lo, hi;
+      unsigned int first = 0;
+      unsigned int count = 0;
+    };
 
-    static BoostPoint
-    to_boost(const Point<dim> &p);
+    /** Build the hierarchy over order[begin, end) below node @p n. */
+    void
+    build(const unsigned int n,
+          const unsigned int begin,
+          const unsigned int end);
 
     /**
      * The nearest simplex to @p p among those @p accept()s; returns its
@@ -108,8 +121,8 @@ namespace sulcus
 
     std::vector<std::array<Point<dim>, dim>> faces;
     std::vector<Tensor<1, dim>>              outward_normals;
-    boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>>
-      tree;
+    std::vector<Node>                        nodes;
+    std::vector<unsigned int>                order;
   };
 } // namespace sulcus
 

@@ -206,9 +206,15 @@ namespace sulcus
     MassScaling
     assemble_mass(const TrilinosWrappers::MPI::Vector *displacement);
 
-    /** @p result = M^-1/2 K M^-1/2 @p w at the last evaluated state. */
+    /**
+     * @p result = M^-1/2 K M^-1/2 @p w at @p state, K by a directional
+     * difference of the residual of the spectral terms, which is
+     * @p state_force at @p state.
+     */
     void
-    apply_scaled_tangent(const TrilinosWrappers::MPI::Vector &w,
+    apply_scaled_tangent(const TrilinosWrappers::MPI::Vector &state,
+                         const TrilinosWrappers::MPI::Vector &state_force,
+                         const TrilinosWrappers::MPI::Vector &w,
                          TrilinosWrappers::MPI::Vector       &result);
 
     const Discretisation<dim> &disc;
@@ -227,13 +233,17 @@ namespace sulcus
     void
     keep_as_base_mass();
 
-    /** 1 / mass and 1 / √mass on the free DoFs (0 where constrained). */
+    /** 1 / mass on the free DoFs (0 where constrained). */
     void
     update_inverse_mass();
 
-    /** The Lanczos start of every owned DoF, from its support point. */
+    /**
+     * The Lanczos start vector: a pseudo-random value of every free owned
+     * DoF's support point and component, made when an estimate needs it
+     * (a cell loop: no map of all support points, no stored copy).
+     */
     void
-    set_lanczos_start();
+    lanczos_start(TrilinosWrappers::MPI::Vector &q) const;
 
     /**
      * ρ M_L (with contact mass scaling, raised at pressed nodes; base_mass
@@ -245,18 +255,12 @@ namespace sulcus
     /** The sum of base_mass over all DoFs. */
     double total_mass = 0.;
     /** ρ and the mass scaling size of reinit(). */
-    double mass_density      = 0.;
-    double mass_scaling_size = 0.;
-    /** Per owned DoF: the start vector of estimate_frequency(). */
-    std::vector<double>           lanczos_start;
+    double                        mass_density      = 0.;
+    double                        mass_scaling_size = 0.;
     TrilinosWrappers::MPI::Vector inverse_mass;
-    TrilinosWrappers::MPI::Vector inverse_sqrt_mass;
     TrilinosWrappers::MPI::Vector force;
-    /** Residual of the last evaluate(); the state of the last estimate. */
-    TrilinosWrappers::MPI::Vector base_state;
-    TrilinosWrappers::MPI::Vector base_force;
-    /** The residual at base_state of the terms the estimate takes. */
-    TrilinosWrappers::MPI::Vector         spectral_force;
+    /** Residual of the last evaluate(). */
+    TrilinosWrappers::MPI::Vector         base_force;
     mutable TrilinosWrappers::MPI::Vector scratch;
 
     /**
@@ -270,14 +274,11 @@ namespace sulcus
       using Pointer = std::conditional_t<std::is_const_v<Self>,
                                          const TrilinosWrappers::MPI::Vector *,
                                          TrilinosWrappers::MPI::Vector *>;
-      return std::array<Pointer, 9>{{&self.mass,
+      return std::array<Pointer, 6>{{&self.mass,
                                      &self.base_mass,
                                      &self.inverse_mass,
-                                     &self.inverse_sqrt_mass,
                                      &self.force,
-                                     &self.base_state,
                                      &self.base_force,
-                                     &self.spectral_force,
                                      &self.scratch}};
     }
   };
