@@ -732,10 +732,10 @@ namespace sulcus
     // have moved the model on).
     GrowthLaw<dim> growth = growth_;
     growth.set_time(t, profile_);
-    const unsigned int          nq = disc->quadrature.size();
-    std::vector<Tensor<2, dim>> A(disc->triangulation.n_active_cells() * nq,
+    const unsigned int               nq = disc->quadrature.size();
+    std::vector<Tensor<2, dim>>      A(points_.n_points(),
                                   Tensor<2, dim>(unit_symmetric_tensor<dim>()));
-    FEValues<dim>               fe_values(disc->mapping,
+    FEValues<dim>                    fe_values(disc->mapping,
                             disc->fe,
                             disc->quadrature,
                             update_gradients);

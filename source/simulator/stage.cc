@@ -688,7 +688,8 @@ namespace sulcus
     state.min_J         = record.number("stage.min_J");
     state.residual_norm = record.number("stage.residual_norm");
     // The mesh is unchanged: the points keep their geometry and
-    // pre-strain, the matrix-free force its data.
+    // pre-strain; the matrix-free force keeps its data, or builds them
+    // again if the checkpoint's save freed them.
     model->reinit(false);
     integrator->reinit();
     model->set_time(t, 0.);
